@@ -1,0 +1,1 @@
+# demos: filled in by its layer's work

@@ -1,0 +1,70 @@
+#include "render/image/image.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <system_error>
+#include <unistd.h>
+
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wunused-but-set-variable"
+#endif
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
+namespace opensim::image {
+
+Image loadImage(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ImageError(path.string() + ": no such image file");
+  }
+  int w = 0, h = 0, channels = 0;
+  stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+  if (!data) {
+    throw ImageError(path.string() + ": not a readable image (" + stbi_failure_reason() + ")");
+  }
+  Image img(w, h);
+  std::copy(data, data + static_cast<size_t>(w) * h * 4, img.rgba.begin());
+  stbi_image_free(data);
+  return img;
+}
+
+void writePngAtomic(const std::filesystem::path& path, const Image& image) {
+  if (image.empty() || image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4) {
+    throw ImageError(path.string() + ": refusing to write an empty or malformed image");
+  }
+  const std::filesystem::path tmp =
+      path.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
+  if (!stbi_write_png(tmp.c_str(), image.width, image.height, 4, image.rgba.data(),
+                      image.width * 4)) {
+    std::remove(tmp.c_str());
+    throw ImageError(path.string() + ": cannot write PNG (is the folder writable?)");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw ImageError(path.string() + ": cannot move the finished PNG into place: " + ec.message());
+  }
+}
+
+void flipRows(Image& image) {
+  const size_t stride = static_cast<size_t>(image.width) * 4;
+  for (int y = 0; y < image.height / 2; ++y) {
+    std::swap_ranges(image.rgba.begin() + static_cast<long>(y * stride),
+                     image.rgba.begin() + static_cast<long>((y + 1) * stride),
+                     image.rgba.begin() + static_cast<long>((image.height - 1 - y) * stride));
+  }
+}
+
+}  // namespace opensim::image

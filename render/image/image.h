@@ -1,0 +1,44 @@
+// RGBA8 images in memory and their PNG files. No GL here: the compare command,
+// the golden tests and the renderer's read-back all share this one type.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace opensim::image {
+
+// Rows top to bottom, 4 bytes a pixel (R, G, B, A).
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;
+
+  Image() = default;
+  Image(int w, int h) : width(w), height(h), rgba(static_cast<size_t>(w) * h * 4, 0) {}
+  std::uint8_t* pixel(int x, int y) { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+  const std::uint8_t* pixel(int x, int y) const {
+    return &rgba[(static_cast<size_t>(y) * width + x) * 4];
+  }
+  bool empty() const { return width == 0 || height == 0; }
+};
+
+// Raised for unreadable, corrupt or unwritable image files; what() names the file.
+class ImageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads PNG, JPEG, BMP, TGA (anything stb_image reads) as RGBA8.
+Image loadImage(const std::filesystem::path& path);
+
+// Writes a PNG under a temporary name in the same folder, then renames it into place,
+// so a crash never leaves a half-written file under the final name.
+void writePngAtomic(const std::filesystem::path& path, const Image& image);
+
+// Flips rows in place (GL reads bottom-up; PNG and Image are top-down).
+void flipRows(Image& image);
+
+}  // namespace opensim::image
