@@ -1,0 +1,136 @@
+// The opensim program: list the demos, render them, compare images.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <sstream>
+
+#include "demos/compare_command.h"
+#include "demos/demo.h"
+#include "demos/render_job.h"
+
+namespace od = opensim::demos;
+
+namespace {
+
+void printList() {
+  std::printf("%-16s %-8s %s\n", "DEMO", "THESIS", "DESCRIPTION");
+  for (const auto& d : od::registry()) {
+    std::printf("%-16s %-8s %s\n", d.name.c_str(), d.section.c_str(), d.description.c_str());
+  }
+}
+
+void printParams(const std::string& name) {
+  const auto& d = od::findDemo(name);
+  std::printf("%s (thesis %s): %s\ndefault length %g s\n\n", d.name.c_str(), d.section.c_str(),
+              d.description.c_str(), d.defaultSeconds);
+  std::printf("%-14s %-10s %-32s %s\n", "PARAMETER", "DEFAULT", "ACCEPTED", "MEANING");
+  for (const auto& p : d.params) {
+    std::printf("%-14s %-10s %-32s %s\n", p.key.c_str(), p.defaultText().c_str(),
+                p.rangeText().c_str(), p.help.c_str());
+  }
+  std::printf("\nChange any with --set key=value, e.g.\n  opensim render %s --set %s=%s\n",
+              d.name.c_str(), d.params.empty() ? "key" : d.params.front().key.c_str(),
+              d.params.empty() ? "value" : d.params.front().defaultText().c_str());
+}
+
+std::vector<double> parseTimes(const std::string& list) {
+  std::vector<double> times;
+  std::stringstream items(list);
+  std::string item;
+  while (std::getline(items, item, ',')) {
+    try {
+      size_t used = 0;
+      times.push_back(std::stod(item, &used));
+      if (used != item.size() || times.back() < 0) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw od::ParamError("--stills: '" + item + "' is not a time in seconds (e.g. 0,2.5,8)");
+    }
+  }
+  return times;
+}
+
+int runRender(const std::vector<std::string>& names, od::RenderOptions options,
+              const std::string& show, const std::string& stills) {
+  options.overlays = od::Overlays::parse(show);
+  if (!stills.empty()) options.stillTimes = parseTimes(stills);
+  std::vector<const od::DemoInfo*> demos;
+  for (const auto& name : names) {
+    if (name == "all") {
+      for (const auto& d : od::registry()) demos.push_back(&d);
+    } else {
+      demos.push_back(&od::findDemo(name));
+    }
+  }
+  const auto results = od::renderDemos(demos, options);
+  od::writeIndexPage(options.out, results);
+  int failures = 0;
+  double total = 0;
+  std::printf("\n%-16s %7s %9s %8s\n", "DEMO", "FRAMES", "SECONDS", "FPS");
+  for (const auto& r : results) {
+    total += r.wallSeconds;
+    if (!r.error.empty()) {
+      ++failures;
+      std::printf("%-16s FAILED: %s\n", r.name.c_str(), r.error.c_str());
+      continue;
+    }
+    std::printf("%-16s %7d %9.2f %8.1f\n", r.name.c_str(), r.frames, r.wallSeconds,
+                r.wallSeconds > 0 ? r.frames / r.wallSeconds : 0.0);
+  }
+  std::printf("%-16s %7s %9.2f\nindex page: %s\n", "total", "", total,
+              (options.out / "index.html").c_str());
+  return failures ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"OpenSIM: particle-system demos from the thesis, rendered off-screen"};
+  app.require_subcommand(1);
+  int exitCode = 0;
+
+  auto* list = app.add_subcommand("list", "List the demos, or one demo's parameters");
+  std::string paramsOf;
+  list->add_option("--params", paramsOf, "Show the parameters of this demo");
+  list->callback([&] { paramsOf.empty() ? printList() : printParams(paramsOf); });
+
+  auto* render = app.add_subcommand("render", "Render demos to MP4 and PNG stills");
+  std::vector<std::string> names;
+  od::RenderOptions options;
+  std::string show, stills;
+  double seconds = 0;
+  render->add_option("demos", names, "Demo names, or 'all'")->required();
+  render->add_option("--out", options.out, "Output folder")->capture_default_str();
+  render->add_option("--width", options.width, "Frame width")->capture_default_str()
+      ->check(CLI::Range(16, 8192));
+  render->add_option("--height", options.height, "Frame height")->capture_default_str()
+      ->check(CLI::Range(16, 8192));
+  render->add_option("--fps", options.fps, "Frames per second")->capture_default_str()
+      ->check(CLI::Range(1, 240));
+  render->add_option("--seconds", seconds, "Length of each video (default: the demo's own)")
+      ->check(CLI::Range(0.001, 3600.0));
+  render->add_option("--samples", options.samples, "MSAA samples")->capture_default_str()
+      ->check(CLI::Range(1, 16));
+  render->add_option("--set", options.settings, "Demo parameter, key=value (repeatable)");
+  render->add_option("--show", show, "Overlays: velocities,forces,springs,field,all");
+  render->add_option("--stills", stills, "Times (s) of PNG stills, comma-separated");
+  render->add_flag("--every-frame", options.everyFrame, "Write a PNG of every frame");
+  bool noVideo = false;
+  render->add_flag("--no-video", noVideo, "Write PNGs only");
+  render->add_option("--shaders", options.shaders, "Shader folder (default: located)");
+  render->callback([&] {
+    if (seconds > 0) options.seconds = seconds;
+    options.video = !noVideo;
+    exitCode = runRender(names, options, show, stills);
+  });
+
+  od::addCompareCommand(app, exitCode);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "opensim: %s\n", e.what());
+    return 2;
+  }
+  return exitCode;
+}

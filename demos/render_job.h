@@ -1,0 +1,45 @@
+// Renders demos to an MP4 each, PNG stills and an index page: the `opensim render` command.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "demos/demo.h"
+
+namespace opensim::demos {
+
+struct RenderOptions {
+  std::filesystem::path out = "renders";
+  int width = 1280, height = 720, fps = 30, samples = 4;
+  std::optional<double> seconds;     // default: the demo's own
+  std::vector<std::string> settings;  // --set key=value
+  Overlays overlays;
+  std::optional<std::vector<double>> stillTimes;  // default: the demo's own
+  bool everyFrame = false;                        // a PNG for every frame
+  bool video = true;
+  std::filesystem::path shaders;  // default: located like the assets
+};
+
+struct DemoResult {
+  std::string name;
+  int frames = 0;
+  double wallSeconds = 0;
+  std::filesystem::path video;
+  std::vector<std::filesystem::path> stills;
+  std::string error;  // empty on success
+};
+
+// Renders each named demo in turn. A demo that fails is reported and the next one still runs;
+// what was written before stays. Returns one result per demo.
+std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
+                                    const RenderOptions& options);
+
+// Writes out/index.html showing every rendered demo's video and stills (atomically).
+void writeIndexPage(const std::filesystem::path& out, const std::vector<DemoResult>& results);
+
+// The shaders folder: $OPENSIM_SHADERS, beside the executable, or the source tree.
+std::filesystem::path locateShaders();
+
+}  // namespace opensim::demos
