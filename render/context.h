@@ -1,0 +1,46 @@
+// An off-screen OpenGL core-profile context on OSMesa (llvmpipe: no display, no GPU) with a
+// multisampled framebuffer and a single-sampled one it is resolved into before read-back.
+#pragma once
+
+#include <memory>
+
+#include "render/error.h"
+
+namespace opensim::render {
+
+struct ContextOptions {
+  int width = 1280;
+  int height = 720;
+  int samples = 4;  // MSAA samples; 1 disables multisampling
+  // Core-profile version asked of OSMesa (4.5 is available with Mesa 22; 3.3 is the minimum).
+  int glMajor = 4;
+  int glMinor = 5;
+};
+
+// Creates the context and makes it current on the calling thread; GL calls made through the
+// Renderer must come from that thread. Throws RenderError naming the problem: a size of 0 or
+// beyond GL_MAX_RENDERBUFFER_SIZE / GL_MAX_VIEWPORT_DIMS, more samples than GL_MAX_SAMPLES,
+// a context OSMesa cannot make, GLEW failing, or an incomplete framebuffer.
+class OffscreenContext {
+ public:
+  explicit OffscreenContext(const ContextOptions& options = {});
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  int width() const;
+  int height() const;
+  int samples() const;
+  void makeCurrent();
+
+  // GL names of the framebuffers (0 if samples == 1 for the multisampled one): for the
+  // Renderer and for benchmarks that drive GL directly.
+  unsigned drawFramebuffer() const;
+  unsigned resolveFramebuffer() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace opensim::render

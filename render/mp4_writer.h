@@ -1,0 +1,58 @@
+// H.264 MP4 (yuv420p, BT.709, moov atom first for streaming) through FFmpeg's libraries,
+// in-process. Colour conversion and encoding run on a background thread fed by a bounded
+// queue, so they overlap with drawing the next frames.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "render/error.h"
+#include "render/image/image.h"
+
+namespace opensim::render {
+
+struct VideoOptions {
+  int fps = 30;
+  int crf = 20;                     // x264 constant rate factor (lower = better, 0..51)
+  std::string preset = "veryfast";  // x264 preset
+  std::string encoder = "libx264";  // if unavailable: another H.264 encoder, then mpeg4,
+                                    // with a warning on stderr
+  int queueFrames = 3;              // frames buffered between the caller and the encoder
+  int encoderThreads = 0;           // 0 = the encoder's own choice
+};
+
+// Frame i of a video is at time i / fps: animation time comes from the frame number,
+// never from the wall clock, so the same input gives the same frames.
+inline double frameTime(int frameIndex, int fps) {
+  return static_cast<double>(frameIndex) / fps;
+}
+
+class Mp4Writer {
+ public:
+  // Opens "<finalPath>.partial" for writing; throws RenderError naming the path if the
+  // folder cannot be written, or the size if it is not positive and even (yuv420p).
+  Mp4Writer(std::filesystem::path finalPath, int width, int height, VideoOptions options = {});
+  // Queues a frame (top-down RGBA8 of the writer's size); blocks while the queue is full.
+  // Rethrows an error the encoder thread met.
+  void addFrame(image::Image frame);
+  // Encodes what is queued, flushes, writes the index (moov first), renames the partial
+  // file to finalPath. Throws if no frame was added (and then leaves nothing behind).
+  void finish();
+  // Without finish() (an exception unwound past it), the partial file is removed: a file
+  // under finalPath is always complete. An interrupted render calls finish() itself.
+  ~Mp4Writer();
+  Mp4Writer(const Mp4Writer&) = delete;
+  Mp4Writer& operator=(const Mp4Writer&) = delete;
+
+  int framesWritten() const;  // frames added so far
+  std::string encoderName() const;
+  const std::filesystem::path& finalPath() const;
+  std::filesystem::path partialPath() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace opensim::render

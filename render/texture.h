@@ -1,0 +1,34 @@
+// A 2D GL texture with mipmaps (trilinear filtering, repeat wrap). Needs a current context.
+#pragma once
+
+#include <filesystem>
+
+#include "render/error.h"
+#include "render/image/image.h"
+
+namespace opensim::render {
+
+class Texture {
+ public:
+  // srgb = true for colour pictures (decoded to linear when sampled, so lighting and
+  // filtering happen in linear light); false for data such as masks.
+  explicit Texture(const image::Image& pixels, bool srgb = true);
+  // Loads a PNG or JPEG; throws RenderError naming the file if it is missing or corrupt.
+  static Texture fromFile(const std::filesystem::path& file, bool srgb = true);
+  ~Texture();
+  Texture(Texture&& other) noexcept;
+  Texture& operator=(Texture&& other) noexcept;
+  Texture(const Texture&) = delete;
+  Texture& operator=(const Texture&) = delete;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  unsigned glName() const { return name_; }
+
+ private:
+  unsigned name_ = 0;
+  int width_ = 0;
+  int height_ = 0;
+};
+
+}  // namespace opensim::render
