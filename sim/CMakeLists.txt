@@ -1,1 +1,18 @@
-# sim: filled in by its layer's work
+# opensim::sim — the simulation core: particles, forces, integrators, collisions, voxel
+# grids, meshes and spring systems. Eigen only: no GL, no files.
+add_library(opensim_sim
+  behaviour.cpp
+  collision.cpp
+  force.cpp
+  forces.cpp
+  integrator.cpp
+  mesh.cpp
+  particle_system.cpp
+  simulation.cpp
+  spring.cpp
+  spring_system.cpp
+  voxel_fields.cpp
+)
+add_library(opensim::sim ALIAS opensim_sim)
+target_include_directories(opensim_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(opensim_sim PUBLIC Eigen3::Eigen PRIVATE opensim_warnings)

@@ -1,0 +1,235 @@
+#include "sim/integrator.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace opensim::sim {
+namespace {
+
+constexpr std::array<Integrator, 6> kAll = {
+    Integrator::Euler,           Integrator::Heun,          Integrator::Midpoint, Integrator::RK4,
+    Integrator::SymplecticEuler, Integrator::VelocityVerlet};
+
+std::string validNames() {
+  std::string names;
+  for (Integrator m : kAll) {
+    if (!names.empty()) names += ", ";
+    names += name(m);
+  }
+  return names + " (also modified-euler and rk2 for heun)";
+}
+
+}  // namespace
+
+std::span<const Integrator> allIntegrators() {
+  return kAll;
+}
+
+std::string_view name(Integrator method) {
+  switch (method) {
+    case Integrator::Euler:
+      return "euler";
+    case Integrator::Heun:
+      return "heun";
+    case Integrator::Midpoint:
+      return "midpoint";
+    case Integrator::RK4:
+      return "rk4";
+    case Integrator::SymplecticEuler:
+      return "symplectic-euler";
+    case Integrator::VelocityVerlet:
+      return "velocity-verlet";
+  }
+  return "unknown";
+}
+
+Integrator parseIntegrator(std::string_view text) {
+  std::string key(text);
+  for (char& c : key)
+    c = c == '_' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (Integrator m : kAll)
+    if (key == name(m)) return m;
+  if (key == "modified-euler" || key == "rk2") return Integrator::Heun;
+  throw std::invalid_argument("unknown integrator '" + std::string(text) +
+                              "'; valid names: " + validNames());
+}
+
+int order(Integrator method) {
+  switch (method) {
+    case Integrator::Euler:
+    case Integrator::SymplecticEuler:
+      return 1;
+    case Integrator::Heun:
+    case Integrator::Midpoint:
+    case Integrator::VelocityVerlet:
+      return 2;
+    case Integrator::RK4:
+      return 4;
+  }
+  return 0;
+}
+
+int forceEvaluationsPerStep(Integrator method) {
+  switch (method) {
+    case Integrator::Euler:
+    case Integrator::SymplecticEuler:
+      return 1;
+    case Integrator::Heun:
+    case Integrator::Midpoint:
+    case Integrator::VelocityVerlet:
+      return 2;
+    case Integrator::RK4:
+      return 4;
+  }
+  return 0;
+}
+
+bool needsSecondOrderSystem(Integrator method) {
+  return method == Integrator::SymplecticEuler || method == Integrator::VelocityVerlet;
+}
+
+void checkStep(double dt, std::string_view where) {
+  if (!(std::isfinite(dt) && dt > 0.0)) {
+    std::ostringstream msg;
+    msg << where << ": dt must be finite and > 0, got " << dt;
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+void Solver::accelerations(const ParticleSystem& system, const ForceSet& forces,
+                           const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, double t,
+                           Eigen::Matrix3Xd& out) {
+  forces.evaluate(system, x, v, t, out);
+  // a = f / m; blocked particles have inverse mass 0, so they never accelerate.
+  out.array().rowwise() *= system.inverseMasses().transpose().array();
+}
+
+void Solver::step(ParticleSystem& system, const ForceSet& forces, double dt) {
+  stepWith(method_, system, forces, dt);
+}
+
+void Solver::stepWith(Integrator method, ParticleSystem& system, const ForceSet& forces, double h) {
+  checkStep(h, "Solver::step");
+  const double t = system.time();
+  Eigen::Matrix3Xd& x = system.positions();
+  Eigen::Matrix3Xd& v = system.velocities();
+  const Eigen::Index n = x.cols();
+  if (n == 0) return;
+  // Same-size resizes are no-ops: no allocation once the system's size is stable.
+  xs_.resize(3, n);
+  vs_.resize(3, n);
+  switch (method) {
+    case Integrator::Euler:
+      accelerations(system, forces, x, v, t, acc_);
+      x += h * v;
+      v += h * acc_;
+      break;
+    case Integrator::SymplecticEuler:
+      accelerations(system, forces, x, v, t, acc_);
+      v += h * acc_;
+      x += h * v;
+      break;
+    case Integrator::Heun:  // k2 at (t + h, y + k1); y+ = y + (k1 + k2)/2
+      accelerations(system, forces, x, v, t, acc_);
+      xs_ = x + h * v;
+      vs_ = v + h * acc_;
+      x += (0.5 * h) * (v + vs_);
+      v += (0.5 * h) * acc_;
+      accelerations(system, forces, xs_, vs_, t + h, acc_);
+      v += (0.5 * h) * acc_;
+      break;
+    case Integrator::Midpoint:  // k2 at (t + h/2, y + k1/2); y+ = y + k2
+      accelerations(system, forces, x, v, t, acc_);
+      xs_ = x + (0.5 * h) * v;
+      vs_ = v + (0.5 * h) * acc_;
+      accelerations(system, forces, xs_, vs_, t + 0.5 * h, acc_);
+      x += h * vs_;
+      v += h * acc_;
+      break;
+    case Integrator::RK4: {
+      // k's are position increments h v_s, l's velocity increments h a_s; sumX_ and sumV_
+      // hold v1 + 2 v2 + 2 v3 + v4 and a1 + 2 a2 + 2 a3 + a4.
+      accelerations(system, forces, x, v, t, acc_);
+      sumX_ = v;
+      sumV_ = acc_;
+      xs_ = x + (0.5 * h) * v;
+      vs_ = v + (0.5 * h) * acc_;
+      accelerations(system, forces, xs_, vs_, t + 0.5 * h, acc_);
+      sumX_ += 2.0 * vs_;
+      sumV_ += 2.0 * acc_;
+      xs_ = x + (0.5 * h) * vs_;  // uses v2 before vs_ becomes v3
+      vs_ = v + (0.5 * h) * acc_;
+      accelerations(system, forces, xs_, vs_, t + 0.5 * h, acc_);
+      sumX_ += 2.0 * vs_;
+      sumV_ += 2.0 * acc_;
+      xs_ = x + h * vs_;
+      vs_ = v + h * acc_;
+      accelerations(system, forces, xs_, vs_, t + h, acc_);
+      x += (h / 6.0) * (sumX_ + vs_);  // the last stage's weight-1 terms, fused
+      v += (h / 6.0) * (sumV_ + acc_);
+      break;
+    }
+    case Integrator::VelocityVerlet:
+      // Kick-drift-kick. The second evaluation needs a velocity at t + h for velocity-
+      // dependent forces; the Euler predictor v + h a keeps the method second order there
+      // (the half-kick velocity would drop it to first order).
+      accelerations(system, forces, x, v, t, acc_);
+      x += h * v + (0.5 * h * h) * acc_;
+      vs_ = v + h * acc_;
+      v += (0.5 * h) * acc_;
+      accelerations(system, forces, x, vs_, t + h, acc_);
+      v += (0.5 * h) * acc_;
+      break;
+  }
+}
+
+void step(Integrator method, ParticleSystem& system, const ForceSet& forces, double dt) {
+  thread_local Solver solver;
+  solver.setMethod(method);
+  solver.step(system, forces, dt);
+}
+
+Eigen::VectorXd solveOdeStep(Integrator method, const OdeFunction& f, double t,
+                             const Eigen::VectorXd& y, double h) {
+  checkStep(h, "solveOdeStep");
+  switch (method) {
+    case Integrator::Euler:
+      return y + h * f(t, y);
+    case Integrator::Heun: {
+      const Eigen::VectorXd k1 = h * f(t, y);
+      const Eigen::VectorXd k2 = h * f(t + h, y + k1);
+      return y + 0.5 * (k1 + k2);
+    }
+    case Integrator::Midpoint: {
+      const Eigen::VectorXd k1 = h * f(t, y);
+      return y + h * f(t + 0.5 * h, y + 0.5 * k1);
+    }
+    case Integrator::RK4: {
+      const Eigen::VectorXd k1 = h * f(t, y);
+      const Eigen::VectorXd k2 = h * f(t + 0.5 * h, y + 0.5 * k1);
+      const Eigen::VectorXd k3 = h * f(t + 0.5 * h, y + 0.5 * k2);
+      const Eigen::VectorXd k4 = h * f(t + h, y + k3);
+      return y + (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0;
+    }
+    case Integrator::SymplecticEuler:
+    case Integrator::VelocityVerlet:
+      break;
+  }
+  throw std::invalid_argument(std::string("solveOdeStep: ") + std::string(name(method)) +
+                              " needs a position/velocity system; step a ParticleSystem with "
+                              "it, or use euler, heun, midpoint or rk4 for y' = f(t, y)");
+}
+
+Eigen::VectorXd solveOde(Integrator method, const OdeFunction& f, double t0,
+                         const Eigen::VectorXd& y0, double h, int steps) {
+  Eigen::VectorXd y = y0;
+  for (int s = 0; s < steps; ++s) y = solveOdeStep(method, f, t0 + s * h, y, h);
+  return y;
+}
+
+}  // namespace opensim::sim
