@@ -33,8 +33,9 @@ class OffscreenContext {
   int samples() const;
   void makeCurrent();
 
-  // GL names of the framebuffers (0 if samples == 1 for the multisampled one): for the
-  // Renderer and for benchmarks that drive GL directly.
+  // GL names of the framebuffer drawn into (multisampled, or the resolve one when
+  // samples == 1) and of the single-sampled one read back: for the Renderer and for
+  // benchmarks that drive GL directly.
   unsigned drawFramebuffer() const;
   unsigned resolveFramebuffer() const;
 

@@ -29,6 +29,7 @@ inline const Color text{0.95f, 0.95f, 0.95f, 1};
 
 // Triangles: indices index positions (and normals/uvs, which are per vertex when given).
 // normals empty -> flat shading from each triangle's geometric normal; uvs empty -> (0, 0).
+// uv (0, 0) is the picture's bottom-left and v points up, as in OBJ/ASE files and assimp.
 struct MeshData {
   std::vector<Vec3f> positions, normals;
   std::vector<Eigen::Vector2f> uvs;
@@ -80,9 +81,10 @@ class Renderer {
   // Shaft from each origin to origin + scale * vector, with a head; zero vectors are skipped.
   void drawArrows(std::span<const Vec3f> origins, std::span<const Vec3f> vectors, float scale,
                   const Color& color, float widthPixels = 2);
-  // A lit square plane at height y, centred under the camera target, with a faint grid.
+  // A lit square plane at height y, centred under the camera target, with a faint grid
+  // every `spacing` (0 = none) and a rim that fades into the background. Draw it first.
   void drawGround(float y, float halfExtent, float spacing,
-                  const Color& color = {0.42f, 0.44f, 0.47f, 1});
+                  const Color& color = {0.33f, 0.35f, 0.38f, 1});
   // Screen-space text, (x, y) = top-left corner in pixels from the frame's top-left;
   // pixelHeight is the line height. A soft shadow keeps it readable on any background.
   void drawText(int x, int y, std::string_view text, float pixelHeight, const Color& color);

@@ -1,0 +1,41 @@
+#include "render/interrupt.h"
+
+#include <atomic>
+#include <csignal>
+
+namespace opensim::render {
+namespace {
+
+// Lock-free atomics are async-signal-safe; a handler may do nothing else.
+std::atomic<int> caughtSignal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void onInterrupt(int signalNumber) {
+  caughtSignal.store(signalNumber);
+}
+
+}  // namespace
+
+void installInterruptHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onInterrupt;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;  // blocking writes resume; the frame loop checks the flag
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+bool interrupted() {
+  return caughtSignal.load() != 0;
+}
+int interruptSignal() {
+  return caughtSignal.load();
+}
+void requestInterrupt(int signalNumber) {
+  caughtSignal.store(signalNumber);
+}
+void clearInterrupt() {
+  caughtSignal.store(0);
+}
+
+}  // namespace opensim::render

@@ -1,0 +1,154 @@
+#include "render/mp4_writer.h"
+
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "render/ffmpeg_util.h"
+
+namespace opensim::render {
+
+struct Mp4Writer::Impl {
+  std::filesystem::path finalPath, partialPath;
+  int width = 0, height = 0;
+  VideoOptions options;
+  VideoEncoder encoder;
+
+  std::mutex mutex;
+  std::condition_variable queueChanged;
+  std::deque<image::Image> queue;
+  bool closing = false, finished = false;
+  std::exception_ptr encoderError;
+  int framesAdded = 0;
+  std::thread worker;
+
+  void encodeLoop() {
+    for (;;) {
+      image::Image frame;
+      {
+        std::unique_lock lock(mutex);
+        queueChanged.wait(lock, [&] { return closing || !queue.empty(); });
+        if (queue.empty()) return;  // closing and drained
+        frame = std::move(queue.front());
+        queue.pop_front();
+      }
+      queueChanged.notify_all();  // room for the producer
+      try {
+        encoder.encode(frame);
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        encoderError = std::current_exception();
+        queue.clear();
+        closing = true;
+        queueChanged.notify_all();
+        return;
+      }
+    }
+  }
+
+  void stopWorker() {
+    {
+      std::lock_guard lock(mutex);
+      closing = true;
+    }
+    queueChanged.notify_all();
+    if (worker.joinable()) worker.join();
+  }
+
+  void rethrowEncoderError() {
+    std::lock_guard lock(mutex);
+    if (encoderError) std::rethrow_exception(encoderError);
+  }
+};
+
+Mp4Writer::Mp4Writer(std::filesystem::path finalPath, int width, int height, VideoOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.finalPath = std::move(finalPath);
+  s.partialPath = s.finalPath.string() + ".partial";
+  s.width = width;
+  s.height = height;
+  s.options = options;
+  const std::filesystem::path folder =
+      s.finalPath.has_parent_path() ? s.finalPath.parent_path() : std::filesystem::path(".");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) {
+    throw RenderError("MP4 " + s.finalPath.string() + ": output folder " + folder.string() +
+                      " does not exist or is not a folder");
+  }
+  try {
+    s.encoder.open(s.partialPath, s.finalPath.string(), width, height, options);
+  } catch (...) {
+    s.encoder.close();
+    std::filesystem::remove(s.partialPath, ec);
+    throw;
+  }
+  s.worker = std::thread([&s] { s.encodeLoop(); });
+}
+
+Mp4Writer::~Mp4Writer() {
+  Impl& s = *impl_;
+  if (s.finished) return;
+  s.stopWorker();
+  s.encoder.close();
+  std::error_code ec;
+  std::filesystem::remove(s.partialPath, ec);  // never leave a half file behind
+}
+
+void Mp4Writer::addFrame(image::Image frame) {
+  Impl& s = *impl_;
+  if (s.finished) throw RenderError("MP4 " + s.finalPath.string() + ": addFrame after finish()");
+  if (frame.width != s.width || frame.height != s.height ||
+      frame.rgba.size() != static_cast<size_t>(s.width) * s.height * 4) {
+    throw RenderError("MP4 " + s.finalPath.string() + ": frame " + std::to_string(s.framesAdded) +
+                      " is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                      ", expected " + std::to_string(s.width) + "x" + std::to_string(s.height));
+  }
+  {
+    std::unique_lock lock(s.mutex);
+    s.queueChanged.wait(lock, [&] {
+      return s.encoderError ||
+             s.queue.size() < static_cast<size_t>(std::max(1, s.options.queueFrames));
+    });
+    if (s.encoderError) std::rethrow_exception(s.encoderError);
+    s.queue.push_back(std::move(frame));
+    ++s.framesAdded;
+  }
+  s.queueChanged.notify_all();
+}
+
+void Mp4Writer::finish() {
+  Impl& s = *impl_;
+  if (s.finished) return;
+  s.stopWorker();
+  s.rethrowEncoderError();
+  if (s.framesAdded == 0) {
+    throw RenderError("MP4 " + s.finalPath.string() + ": no frames were added; nothing is written");
+  }
+  s.encoder.finish();  // flush, trailer (moves the moov atom to the front), close
+  std::error_code ec;
+  std::filesystem::rename(s.partialPath, s.finalPath, ec);
+  if (ec) {
+    throw RenderError("MP4 " + s.finalPath.string() + ": cannot rename " + s.partialPath.string() +
+                      " into place: " + ec.message());
+  }
+  s.finished = true;
+}
+
+int Mp4Writer::framesWritten() const {
+  return impl_->framesAdded;
+}
+std::string Mp4Writer::encoderName() const {
+  return impl_->encoder.name();
+}
+const std::filesystem::path& Mp4Writer::finalPath() const {
+  return impl_->finalPath;
+}
+std::filesystem::path Mp4Writer::partialPath() const {
+  return impl_->partialPath;
+}
+
+}  // namespace opensim::render

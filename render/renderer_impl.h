@@ -1,0 +1,58 @@
+// Internal: the Renderer's GL state, shared by renderer.cpp (frames, textures),
+// renderer_draw.cpp (geometry) and renderer_text.cpp (text).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "render/gl.h"
+#include "render/renderer.h"
+#include "render/shader_program.h"
+
+namespace opensim::render {
+
+struct Renderer::Impl {
+  OffscreenContext& context;
+  std::unique_ptr<ShaderProgram> background, mesh, sphere, sprite, line, text;
+  std::map<std::string, std::unique_ptr<Texture>> textures;
+  std::unique_ptr<Texture> softSpot;
+
+  GLuint emptyVao = 0;
+  GLuint meshVao = 0, meshPositions = 0, meshNormals = 0, meshUvs = 0, meshIndices = 0;
+  GLuint sphereVao[2] = {0, 0}, sphereVertices[2] = {0, 0}, sphereIndices[2] = {0, 0};
+  GLsizei sphereIndexCount[2] = {0, 0};
+  GLuint sphereCentres = 0;
+  GLuint spriteVao = 0, spriteCentres = 0, spriteColours = 0;
+  GLuint lineVao = 0, lineEndpoints = 0;
+  GLuint textVao = 0, textVertices = 0, textIndices = 0;
+  GLsizei textIndexCapacity = 0;
+
+  // The current frame.
+  bool inFrame = false;
+  Camera camera;
+  Light light;
+  Eigen::Matrix4f view = Eigen::Matrix4f::Identity(), projection = view, viewProjection = view;
+
+  explicit Impl(OffscreenContext& c) : context(c) {}
+  ~Impl();
+  void createBuffers();
+  void requireFrame(const char* call) const;
+  Eigen::Vector2f viewport() const {
+    return {static_cast<float>(context.width()), static_cast<float>(context.height())};
+  }
+  void setLighting(ShaderProgram& program, const Material& material);
+  void applyBlend(Blend blend);
+};
+
+// Streams data into a buffer object (orphaning the old storage, so no stall on llvmpipe).
+inline void streamBuffer(GLenum target, GLuint buffer, const void* data, size_t bytes) {
+  glBindBuffer(target, buffer);
+  glBufferData(target, static_cast<GLsizeiptr>(bytes), data, GL_STREAM_DRAW);
+}
+
+// Throws RenderError naming the call and index if any component is NaN or infinite: a
+// simulation that blew up must not turn silently into an empty or garbage frame.
+void requireFinite(std::span<const Vec3f> points, const char* call, const char* what);
+
+}  // namespace opensim::render

@@ -1,0 +1,174 @@
+#include <cstdio>
+#include <vector>
+
+#include "render/ffmpeg_util.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+namespace opensim::render {
+namespace {
+
+// libx264 if present; otherwise another H.264 encoder, then MPEG-4 part 2 (still an MP4
+// that common players open). The caller is warned whenever the asked encoder is not used.
+const AVCodec* chooseEncoder(const std::string& wanted, const std::string& label) {
+  if (const AVCodec* c = avcodec_find_encoder_by_name(wanted.c_str())) return c;
+  const AVCodec* fallback = avcodec_find_encoder_by_name("libopenh264");
+  if (!fallback) fallback = avcodec_find_encoder(AV_CODEC_ID_H264);
+  if (!fallback) fallback = avcodec_find_encoder(AV_CODEC_ID_MPEG4);
+  if (fallback) {
+    std::fprintf(stderr, "warning: %s: video encoder '%s' is not available, using '%s'\n",
+                 label.c_str(), wanted.c_str(), fallback->name);
+  }
+  return fallback;
+}
+
+}  // namespace
+
+std::string ffmpegError(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof(text));
+  return std::string(text) + " (" + std::to_string(code) + ")";
+}
+
+void VideoEncoder::fail(const std::string& what, int code) const {
+  throw RenderError("MP4 " + label_ + ": " + what + ": " + ffmpegError(code));
+}
+
+void VideoEncoder::open(const std::filesystem::path& file, const std::string& label, int width,
+                        int height, const VideoOptions& options) {
+  label_ = label;
+  if (width <= 0 || height <= 0 || width % 2 || height % 2) {
+    throw RenderError("MP4 " + label + ": size " + std::to_string(width) + "x" +
+                      std::to_string(height) +
+                      " is not allowed: yuv420p needs a positive, even width and height");
+  }
+  if (options.fps <= 0 || options.fps > 1000) {
+    throw RenderError("MP4 " + label + ": fps " + std::to_string(options.fps) +
+                      ", expected 1..1000");
+  }
+  if (options.crf < 0 || options.crf > 51) {
+    throw RenderError("MP4 " + label + ": crf " + std::to_string(options.crf) + ", expected 0..51");
+  }
+  const AVCodec* codec = chooseEncoder(options.encoder, label);
+  if (!codec) throw RenderError("MP4 " + label + ": no H.264 or MPEG-4 video encoder available");
+  encoderName_ = codec->name;
+
+  int rc = avformat_alloc_output_context2(&format_, nullptr, "mp4", file.c_str());
+  if (rc < 0 || !format_) fail("cannot set up the MP4 muxer", rc);
+  codec_ = avcodec_alloc_context3(codec);
+  codec_->width = width;
+  codec_->height = height;
+  codec_->pix_fmt = AV_PIX_FMT_YUV420P;
+  codec_->time_base = AVRational{1, options.fps};
+  codec_->framerate = AVRational{options.fps, 1};
+  codec_->gop_size = 4 * options.fps;  // a keyframe every 4 s keeps seeking quick
+  codec_->thread_count = options.encoderThreads;
+  codec_->colorspace = AVCOL_SPC_BT709;
+  codec_->color_primaries = AVCOL_PRI_BT709;
+  codec_->color_trc = AVCOL_TRC_BT709;
+  codec_->color_range = AVCOL_RANGE_MPEG;
+  if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  if (encoderName_ == "libx264") {
+    av_opt_set(codec_->priv_data, "preset", options.preset.c_str(), 0);
+    av_opt_set(codec_->priv_data, "crf", std::to_string(options.crf).c_str(), 0);
+  } else {
+    codec_->flags |= AV_CODEC_FLAG_QSCALE;
+    codec_->global_quality = FF_QP2LAMBDA * 3;
+    codec_->bit_rate = 0;
+  }
+  rc = avcodec_open2(codec_, codec, nullptr);
+  if (rc < 0) fail("cannot open the " + encoderName_ + " encoder", rc);
+
+  stream_ = avformat_new_stream(format_, nullptr);
+  if (!stream_) fail("cannot add a video stream", AVERROR(ENOMEM));
+  stream_->time_base = codec_->time_base;
+  stream_->avg_frame_rate = codec_->framerate;
+  rc = avcodec_parameters_from_context(stream_->codecpar, codec_);
+  if (rc < 0) fail("cannot copy the encoder parameters", rc);
+
+  rc = avio_open(&format_->pb, file.c_str(), AVIO_FLAG_WRITE);
+  if (rc < 0) fail("cannot create " + file.string() + " (is the folder writable?)", rc);
+  fileOpen_ = true;
+  AVDictionary* muxerOptions = nullptr;
+  av_dict_set(&muxerOptions, "movflags", "+faststart", 0);  // moov first: streams in browsers
+  rc = avformat_write_header(format_, &muxerOptions);
+  av_dict_free(&muxerOptions);
+  if (rc < 0) fail("cannot write the MP4 header", rc);
+  headerWritten_ = true;
+
+  // RGBA (full range sRGB) -> limited-range BT.709 YUV, the tagging above.
+  sws_ = sws_getContext(width, height, AV_PIX_FMT_RGBA, width, height, AV_PIX_FMT_YUV420P,
+                        SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP, nullptr, nullptr,
+                        nullptr);
+  if (!sws_) fail("cannot set up the RGBA to yuv420p conversion", AVERROR(EINVAL));
+  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+  sws_setColorspaceDetails(sws_, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+
+  yuv_ = av_frame_alloc();
+  packet_ = av_packet_alloc();
+  yuv_->format = AV_PIX_FMT_YUV420P;
+  yuv_->width = width;
+  yuv_->height = height;
+  rc = av_frame_get_buffer(yuv_, 0);
+  if (rc < 0) fail("cannot allocate a video frame", rc);
+}
+
+void VideoEncoder::encode(const image::Image& rgba) {
+  int rc = av_frame_make_writable(yuv_);  // the encoder may still hold the previous one
+  if (rc < 0) fail("cannot reuse the video frame", rc);
+  const std::uint8_t* src[1] = {rgba.rgba.data()};
+  const int srcStride[1] = {rgba.width * 4};
+  sws_scale(sws_, src, srcStride, 0, rgba.height, yuv_->data, yuv_->linesize);
+  yuv_->pts = nextPts_++;
+  yuv_->pkt_duration = 1;
+  rc = avcodec_send_frame(codec_, yuv_);
+  if (rc < 0) fail("cannot encode frame " + std::to_string(nextPts_ - 1), rc);
+  drainPackets();
+}
+
+void VideoEncoder::drainPackets() {
+  for (;;) {
+    int rc = avcodec_receive_packet(codec_, packet_);
+    if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
+    if (rc < 0) fail("the encoder failed", rc);
+    if (packet_->duration == 0) packet_->duration = 1;  // constant frame rate
+    av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
+    packet_->stream_index = stream_->index;
+    rc = av_interleaved_write_frame(format_, packet_);  // takes the packet's reference
+    if (rc < 0) fail("cannot write to the file (disk full?)", rc);
+  }
+}
+
+void VideoEncoder::finish() {
+  int rc = avcodec_send_frame(codec_, nullptr);
+  if (rc < 0) fail("cannot flush the encoder", rc);
+  drainPackets();
+  rc = av_write_trailer(format_);
+  if (rc < 0) fail("cannot write the MP4 index", rc);
+  headerWritten_ = false;
+  rc = avio_closep(&format_->pb);
+  fileOpen_ = false;
+  if (rc < 0) fail("cannot close the file", rc);
+  close();
+}
+
+void VideoEncoder::close() {
+  if (format_ && fileOpen_) avio_closep(&format_->pb);
+  fileOpen_ = false;
+  headerWritten_ = false;
+  if (format_) avformat_free_context(format_);
+  format_ = nullptr;
+  stream_ = nullptr;
+  avcodec_free_context(&codec_);
+  sws_freeContext(sws_);
+  sws_ = nullptr;
+  av_frame_free(&yuv_);
+  av_packet_free(&packet_);
+}
+
+}  // namespace opensim::render

@@ -1,0 +1,18 @@
+#version 330 core
+#include "color.glsl"
+in vec2 corner;
+in vec4 color;  // sRGB
+uniform sampler2D tex;  // sRGB texture
+uniform int disk;         // 1: a round point with an anti-aliased rim instead of the texture
+uniform float size;       // pixels, for the rim width of disks
+out vec4 fragColor;
+void main() {
+  if (disk != 0) {
+    float r = length(corner);
+    float alpha = clamp((1.0 - r) * 0.5 * size + 0.5, 0.0, 1.0);
+    fragColor = vec4(color.rgb, color.a * alpha);
+  } else {
+    vec4 t = texture(tex, vec2(corner.x * 0.5 + 0.5, 0.5 - corner.y * 0.5));
+    fragColor = vec4(color.rgb * linearToSrgb(t.rgb), color.a * t.a);
+  }
+}

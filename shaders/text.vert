@@ -1,0 +1,8 @@
+#version 330 core
+layout(location = 0) in vec2 pixel;  // from the frame's top-left corner, y down
+uniform vec2 viewport;
+uniform vec2 offset;  // pixels (the shadow pass)
+void main() {
+  vec2 p = pixel + offset;
+  gl_Position = vec4(p.x / viewport.x * 2.0 - 1.0, 1.0 - p.y / viewport.y * 2.0, 0.0, 1.0);
+}
