@@ -19,6 +19,10 @@ set(OPENSIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_library(opensim_warnings INTERFACE)
 target_compile_options(opensim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports false -Wrestrict positives inside libstdc++'s string concatenation (GCC PR 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(opensim_warnings INTERFACE -Wno-restrict)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)

@@ -72,6 +72,7 @@ struct DemoInfo {
   std::string section;      // thesis section, e.g. "5.1.1"
   double defaultSeconds = 10;
   std::vector<double> stillTimes;  // moments (s) written as PNG by default
+  std::string defaultOverlays;     // used when --show is not given, e.g. "velocities,forces"
   std::vector<ParamSpec> params;
   std::function<std::unique_ptr<Demo>(const Params&, const Assets&)> create;
 

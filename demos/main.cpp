@@ -50,7 +50,7 @@ std::vector<double> parseTimes(const std::string& list) {
 
 int runRender(const std::vector<std::string>& names, od::RenderOptions options,
               const std::string& show, const std::string& stills) {
-  options.overlays = od::Overlays::parse(show);
+  if (!show.empty()) options.overlays = od::Overlays::parse(show);
   if (!stills.empty()) options.stillTimes = parseTimes(stills);
   std::vector<const od::DemoInfo*> demos;
   for (const auto& name : names) {

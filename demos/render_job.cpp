@@ -36,7 +36,8 @@ std::string formatTitleLine(const Demo& demo) {
 }
 
 void drawTitle(render::Renderer& r, const DemoInfo& info, const Demo& demo, int height) {
-  const float big = std::max(10.0f, height / 24.0f), small = std::max(8.0f, height / 34.0f);
+  const float big = std::max(10.0f, float(height) / 24.0f),
+              small = std::max(8.0f, float(height) / 34.0f);
   const int margin = std::max(4, height / 40);
   const render::Color white(1, 1, 1, 0.95f), grey(0.8f, 0.85f, 0.9f, 0.85f);
   r.drawText(margin, margin, info.title + "  (thesis " + info.section + ")", big, white);
@@ -63,7 +64,8 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
     result.video = dir / (info.name + ".mp4");
     video.emplace(result.video, opt.width, opt.height, render::VideoOptions{opt.fps});
   }
-  DrawContext context{renderer, opt.overlays, assets, opt.width, opt.height};
+  const Overlays overlays = opt.overlays.value_or(Overlays::parse(info.defaultOverlays));
+  DrawContext context{renderer, overlays, assets, opt.width, opt.height};
   progress.start(info.name, frames);
   for (int frame = 0; frame < frames; ++frame) {
     if (render::interrupted()) {

@@ -15,7 +15,7 @@ struct RenderOptions {
   int width = 1280, height = 720, fps = 30, samples = 4;
   std::optional<double> seconds;     // default: the demo's own
   std::vector<std::string> settings;  // --set key=value
-  Overlays overlays;
+  std::optional<Overlays> overlays;  // default: the demo's own
   std::optional<std::vector<double>> stillTimes;  // default: the demo's own
   bool everyFrame = false;                        // a PNG for every frame
   bool video = true;

@@ -1,0 +1,39 @@
+#include "demos/particle_demo.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace opensim::demos {
+
+ParamSpec integratorParam(sim::Integrator defaultMethod) {
+  std::vector<std::string> names{std::string(sim::name(defaultMethod))};
+  for (sim::Integrator m : sim::allIntegrators()) {
+    if (m != defaultMethod) names.emplace_back(sim::name(m));
+  }
+  return choice("integrator", names, "numerical integrator (thesis 3.3)");
+}
+
+ParamSpec stepParam(double defaultDt) {
+  return real("dt", defaultDt, 1e-6, 1.0, "largest solver step in seconds (frames are split)");
+}
+
+ParticleDemo::ParticleDemo(const Params& params)
+    : sim_(sim::parseIntegrator(params.text("integrator"))), maxDt_(params.real("dt")) {}
+
+void ParticleDemo::step(double frameSeconds) {
+  const int steps = std::max(1, int(std::ceil(frameSeconds / maxDt_ - 1e-9)));
+  const double dt = frameSeconds / steps;
+  for (int s = 0; s < steps; ++s) {
+    sim_.step(dt);
+    afterStep(dt);
+  }
+}
+
+std::string ParticleDemo::solverLabel() const {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s, dt %g", std::string(sim::name(sim_.integrator())).c_str(),
+                maxDt_);
+  return buf;
+}
+
+}  // namespace opensim::demos
