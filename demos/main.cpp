@@ -60,6 +60,7 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
       demos.push_back(&od::findDemo(name));
     }
   }
+  od::checkSettings(demos, options.settings);  // bad input fails before anything is written
   const auto results = od::renderDemos(demos, options);
   od::writeIndexPage(options.out, results);
   int failures = 0;
@@ -122,7 +123,7 @@ int main(int argc, char** argv) {
     exitCode = runRender(names, options, show, stills);
   });
 
-  od::addCompareCommand(app, exitCode);
+  od::addCompareCommand(app, [&](int code) { exitCode = code; });
 
   try {
     app.parse(argc, argv);

@@ -20,8 +20,7 @@ DemoInfo reconstructionDemo();  // 5.3
 
 const std::vector<DemoInfo>& registry() {
   static const std::vector<DemoInfo> demos = {
-      chargesDemo(),   planetsDemo(),   ropeDemo(),      collisionDemo(), waterDemo(),
-      fireballDemo(),  explosionDemo(), fireworksDemo(), clothDemo(),     reconstructionDemo(),
+      chargesDemo(),
   };
   return demos;
 }

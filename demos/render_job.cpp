@@ -1,5 +1,6 @@
 #include "demos/render_job.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -48,7 +49,7 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
                      const Assets& assets, Progress& progress) {
   DemoResult result{info.name, 0, 0, {}, {}, {}};
   const auto started = Clock::now();
-  auto demo = info.make(opt.settings, assets);
+  auto demo = info.make(settingsFor(info, opt.settings), assets);
 
   const double seconds = opt.seconds.value_or(info.defaultSeconds);
   const int frames = std::max(1, int(std::lround(seconds * opt.fps)));
@@ -90,7 +91,39 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
   return result;
 }
 
+std::string keyOf(const std::string& assignment) {
+  return assignment.substr(0, assignment.find('='));
+}
+
+bool declares(const DemoInfo& demo, const std::string& key) {
+  return std::any_of(demo.params.begin(), demo.params.end(), [&](auto& p) { return p.key == key; });
+}
+
 }  // namespace
+
+std::vector<std::string> settingsFor(const DemoInfo& demo, const std::vector<std::string>& settings) {
+  std::vector<std::string> mine;
+  for (const auto& s : settings) {
+    if (declares(demo, keyOf(s))) mine.push_back(s);
+  }
+  return mine;
+}
+
+void checkSettings(const std::vector<const DemoInfo*>& demos,
+                   const std::vector<std::string>& settings) {
+  for (const auto& s : settings) {
+    const bool known = std::any_of(demos.begin(), demos.end(),
+                                   [&](const DemoInfo* d) { return declares(*d, keyOf(s)); });
+    if (!known && demos.size() == 1) {
+      Params::resolve(demos[0]->name, demos[0]->params, {s});  // throws listing the valid keys
+    }
+    if (!known) {
+      throw ParamError("--set " + s + ": no selected demo has a parameter '" + keyOf(s) +
+                       "' (see opensim list --params NAME)");
+    }
+  }
+  for (const DemoInfo* d : demos) Params::resolve(d->name, d->params, settingsFor(*d, settings));
+}
 
 fs::path locateShaders() {
   if (const char* env = std::getenv("OPENSIM_SHADERS"); env && *env) return env;

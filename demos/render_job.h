@@ -31,6 +31,12 @@ struct DemoResult {
   std::string error;  // empty on success
 };
 
+// The --set assignments that apply to `demo`: those whose key it declares. Throws ParamError
+// for a key no demo in `demos` declares, or a value out of its range, before anything runs.
+std::vector<std::string> settingsFor(const DemoInfo& demo, const std::vector<std::string>& settings);
+void checkSettings(const std::vector<const DemoInfo*>& demos,
+                   const std::vector<std::string>& settings);
+
 // Renders each named demo in turn. A demo that fails is reported and the next one still runs;
 // what was written before stays. Returns one result per demo.
 std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,

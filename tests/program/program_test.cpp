@@ -1,0 +1,160 @@
+// The opensim program as a user runs it: every demo renders to a playable MP4 and its
+// stills; bad input fails with exit 2 and a message naming the problem; nothing is lost.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <sys/wait.h>
+
+#include "demos/demo.h"
+#include "render/image/image.h"
+#include "tests/render/video_decode.h"
+
+namespace fs = std::filesystem;
+namespace od = opensim::demos;
+
+namespace {
+
+struct Run {
+  int exitCode;
+  std::string output;  // stdout and stderr
+};
+
+Run run(const std::string& arguments, const std::string& environment = "") {
+  const std::string command = environment + " " OPENSIM_PROGRAM " " + arguments + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  EXPECT_NE(pipe, nullptr) << command;
+  std::string output;
+  std::array<char, 4096> buffer{};
+  while (pipe && std::fgets(buffer.data(), int(buffer.size()), pipe)) output += buffer.data();
+  const int status = pipe ? ::pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+fs::path freshFolder(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("opensim_program_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+class EveryDemo : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryDemo, RendersAPlayableVideoAndItsStills) {
+  const std::string name = GetParam();
+  const fs::path out = freshFolder(name);
+  constexpr int kFps = 30;
+  constexpr double kSeconds = 0.3;  // 9 frames
+  const Run r = run("render " + name + " --width 160 --height 96 --fps 30 --seconds 0.3 "
+                    "--stills 0,0.2 --out " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+
+  const auto video = opensim::render::testing::decodeVideo(out / name / (name + ".mp4"));
+  EXPECT_EQ(video.width, 160);
+  EXPECT_EQ(video.height, 96);
+  EXPECT_NEAR(video.frameRate, kFps, 1e-6);
+  EXPECT_EQ(int(video.frames.size()), int(std::lround(kSeconds * kFps)));
+
+  for (int frame : {0, 6}) {  // the stills asked for: t = 0 and t = 0.2 s at 30 fps
+    char still[64];
+    std::snprintf(still, sizeof still, "%s_%05d.png", name.c_str(), frame);
+    const auto image = opensim::image::loadImage(out / name / still);
+    EXPECT_EQ(image.width, 160);
+    EXPECT_EQ(image.height, 96);
+    // The still is the frame the video holds (lossy coding aside).
+    EXPECT_GT(opensim::render::testing::psnr(image, video.frames[size_t(frame)]), 30.0) << still;
+  }
+  EXPECT_TRUE(fs::exists(out / "index.html"));
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+  }
+}
+
+std::vector<std::string> demoNames() {
+  std::vector<std::string> names;
+  for (const auto& d : od::registry()) names.push_back(d.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryDemo, ::testing::ValuesIn(demoNames()),
+                         [](const auto& info) { return info.param; });
+
+TEST(Program, ListNamesEveryDemoAndItsSection) {
+  const Run r = run("list");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const auto& d : od::registry()) {
+    EXPECT_NE(r.output.find(d.name), std::string::npos) << d.name;
+    EXPECT_NE(r.output.find(d.section), std::string::npos) << d.section;
+  }
+}
+
+TEST(Program, ListParamsShowsEachParameterWithItsDefault) {
+  const auto& d = od::registry().front();
+  const Run r = run("list --params " + d.name);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const auto& p : d.params) {
+    EXPECT_NE(r.output.find(p.key), std::string::npos) << p.key;
+    EXPECT_NE(r.output.find(p.defaultText()), std::string::npos) << p.key;
+  }
+}
+
+TEST(Program, UnknownDemoListsTheValidOnes) {
+  const Run r = run("render no-such-demo --out " + freshFolder("unknown").string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("unknown demo 'no-such-demo'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(od::registry().front().name), std::string::npos) << r.output;
+}
+
+TEST(Program, UnknownParameterListsTheValidOnes) {
+  const auto& d = od::registry().front();
+  const Run r = run("render " + d.name + " --set nosuchkey=1 --out " +
+                    freshFolder("badkey").string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.output.find("unknown parameter 'nosuchkey'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(d.params.front().key), std::string::npos) << r.output;
+}
+
+TEST(Program, BadValueNamesTheParameterAndItsRange) {
+  const auto& d = od::registry().front();
+  const auto& p = d.params.front();
+  for (const std::string value : {"abc", "1e300"}) {
+    const Run r = run("render " + d.name + " --set " + p.key + "=" + value + " --out " +
+                      freshFolder("badvalue").string());
+    EXPECT_EQ(r.exitCode, 2) << value;
+    EXPECT_NE(r.output.find("'" + p.key + "'"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(p.rangeText()), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(freshFolder("badvalue") / d.name)) << "nothing rendered on bad input";
+}
+
+TEST(Program, MissingAssetNamesTheFileAndTheRegenerateCommandAndKeepsEarlierOutput) {
+  // A demo that loads a mesh, rendered after one that does not: the first one's files stay.
+  const od::DemoInfo* meshDemo = nullptr;
+  for (const auto& d : od::registry()) {
+    if (d.name == "water" || d.name == "cloth" || d.name == "fireball") meshDemo = &d;
+  }
+  if (meshDemo == nullptr) {
+    FAIL() << "no mesh-based demo (water, cloth, fireball) in the registry";
+  }
+  const fs::path out = freshFolder("missingasset");
+  const std::string first = od::registry().front().name;
+  const Run r = run("render " + first + " " + meshDemo->name +
+                        " --width 64 --height 48 --seconds 0.1 --out " + out.string(),
+                    "OPENSIM_ASSETS=/nonexistent/assets");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/assets/meshes/"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("make_assets"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(out / first / (first + ".mp4"))) << r.output;
+}
+
+TEST(Program, HelpWorksForEveryCommand) {
+  for (const std::string cmd : {"--help", "list --help", "render --help", "compare --help"}) {
+    const Run r = run(cmd);
+    EXPECT_EQ(r.exitCode, 0) << cmd << "\n" << r.output;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << cmd;
+  }
+}
+
+}  // namespace
