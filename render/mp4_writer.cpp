@@ -126,6 +126,9 @@ void Mp4Writer::finish() {
   s.stopWorker();
   s.rethrowEncoderError();
   if (s.framesAdded == 0) {
+    s.encoder.close();
+    std::error_code ec;
+    std::filesystem::remove(s.partialPath, ec);
     throw RenderError("MP4 " + s.finalPath.string() + ": no frames were added; nothing is written");
   }
   s.encoder.finish();  // flush, trailer (moves the moov atom to the front), close

@@ -6,6 +6,7 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/log.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
@@ -54,6 +55,9 @@ void VideoEncoder::open(const std::filesystem::path& file, const std::string& la
   if (options.crf < 0 || options.crf > 51) {
     throw RenderError("MP4 " + label + ": crf " + std::to_string(options.crf) + ", expected 0..51");
   }
+  // x264's banner and statistics are noise on a render's console; keep warnings and errors
+  // (unless the program chose a level itself).
+  if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_WARNING);
   const AVCodec* codec = chooseEncoder(options.encoder, label);
   if (!codec) throw RenderError("MP4 " + label + ": no H.264 or MPEG-4 video encoder available");
   encoderName_ = codec->name;

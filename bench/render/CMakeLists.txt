@@ -1,0 +1,13 @@
+# The bare baseline calls GL itself: OSMesa first (GL 1.1 functions), then GLEW.
+pkg_check_modules(BENCH_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(BENCH_GLEW REQUIRED IMPORTED_TARGET glew)
+
+add_executable(opensim_render_bench
+  render_bench.cpp
+  bench_scenes.cpp
+  bare_sprites.cpp
+)
+target_link_libraries(opensim_render_bench PRIVATE opensim::render PkgConfig::BENCH_OSMESA
+                      PkgConfig::BENCH_GLEW benchmark::benchmark opensim_warnings)
+target_compile_definitions(opensim_render_bench PRIVATE
+  OPENSIM_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -1,0 +1,25 @@
+pkg_check_modules(RENDER_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+
+# Renders frames into an MP4 until SIGINT/SIGTERM, like the program's frame loop; the
+# interrupt tests run it as a child process.
+add_executable(opensim_render_interrupt_probe interrupt_probe.cpp)
+target_link_libraries(opensim_render_interrupt_probe PRIVATE opensim::render opensim_warnings)
+target_compile_definitions(opensim_render_interrupt_probe PRIVATE
+  OPENSIM_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+
+add_executable(opensim_render_tests
+  context_test.cpp
+  draw_test.cpp
+  errors_test.cpp
+  interrupt_test.cpp
+  mp4_test.cpp
+  test_scenes.cpp
+  video_decode.cpp
+)
+target_link_libraries(opensim_render_tests PRIVATE opensim::render PkgConfig::RENDER_TEST_FFMPEG
+                      GTest::gtest_main opensim_warnings)
+target_compile_definitions(opensim_render_tests PRIVATE
+  OPENSIM_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
+  OPENSIM_INTERRUPT_PROBE="$<TARGET_FILE:opensim_render_interrupt_probe>")
+add_dependencies(opensim_render_tests opensim_render_interrupt_probe)
+gtest_discover_tests(opensim_render_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,57 @@
+// A frame loop shaped like the program's: render, add to the MP4, check interrupted().
+// Usage: opensim_render_interrupt_probe <out.mp4> <frames before "ready"> [wait]
+// Prints "ready" after that many frames (with "wait": before any frame, then idles until a
+// signal arrives), and on interruption "frames N"; exits with 128 + the signal.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <thread>
+
+#include "render/interrupt.h"
+#include "render/mp4_writer.h"
+#include "render/renderer.h"
+
+using namespace opensim::render;
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: %s out.mp4 frames-before-ready [wait]\n", argv[0]);
+    return 2;
+  }
+  installInterruptHandlers();
+  const int readyAfter = std::atoi(argv[2]);
+  const bool waitFirst = argc > 3 && std::string(argv[3]) == "wait";
+  try {
+    OffscreenContext context({64, 64, 4});
+    Renderer renderer(context, OPENSIM_SHADER_DIR);
+    Mp4Writer writer(argv[1], 64, 64, VideoOptions{});
+    if (waitFirst) {
+      std::printf("ready\n");
+      std::fflush(stdout);
+      while (!interrupted()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    for (int frame = 0; frame < 100000 && !interrupted(); ++frame) {
+      const auto t = static_cast<float>(frameTime(frame, 30));
+      renderer.beginFrame(Camera::orbit({0, 0, 0}, 20, 40 * t, 10));
+      const Vec3f centre(0, 0, 0);
+      renderer.drawSpheres(std::span(&centre, 1), 4, {0.8f, 0.4f, 0.2f, 1});
+      writer.addFrame(renderer.finishFrame());
+      if (writer.framesWritten() == readyAfter && !waitFirst) {
+        std::printf("ready\n");
+        std::fflush(stdout);
+      }
+    }
+    if (interrupted()) {
+      // Keep what was done: a playable file of the frames so far (or nothing if none).
+      if (writer.framesWritten() > 0) writer.finish();
+      std::printf("frames %d\n", writer.framesWritten());
+      return 128 + interruptSignal();
+    }
+    writer.finish();
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,119 @@
+// SIGINT / SIGTERM during a render leave a playable MP4 of the frames so far, or nothing.
+#include "render/interrupt.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "tests/render/video_decode.h"
+
+namespace opensim::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ProbeResult {
+  int exitCode = -1;
+  std::string output;
+};
+
+// Starts the probe, waits for its "ready" line, sends `signal`, collects the rest.
+ProbeResult interruptProbe(const fs::path& out, int readyAfter, bool waitFirst, int signal) {
+  int pipeFds[2];
+  if (pipe(pipeFds) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(pipeFds[1], STDOUT_FILENO);
+    close(pipeFds[0]);
+    close(pipeFds[1]);
+    const std::string ready = std::to_string(readyAfter);
+    execl(OPENSIM_INTERRUPT_PROBE, OPENSIM_INTERRUPT_PROBE, out.c_str(), ready.c_str(),
+          waitFirst ? "wait" : "go", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(pipeFds[1]);
+  FILE* fromChild = fdopen(pipeFds[0], "r");
+  ProbeResult result;
+  char line[256];
+  bool signalled = false;
+  while (fgets(line, sizeof line, fromChild)) {
+    result.output += line;
+    if (!signalled && std::string(line) == "ready\n") {
+      kill(pid, signal);
+      signalled = true;
+    }
+  }
+  fclose(fromChild);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  return result;
+}
+
+int reportedFrames(const std::string& output) {
+  const auto at = output.find("frames ");
+  return at == std::string::npos ? -1 : std::stoi(output.substr(at + 7));
+}
+
+class InterruptTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() /
+          ("opensim_render_interrupt_" +
+           std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path dir;
+};
+
+TEST_F(InterruptTest, SigintLeavesAPlayableFileOfTheFramesSoFar) {
+  const fs::path out = dir / "cut.mp4";
+  const ProbeResult r = interruptProbe(out, 5, false, SIGINT);
+  EXPECT_EQ(r.exitCode, 128 + SIGINT) << r.output;
+  const int frames = reportedFrames(r.output);
+  EXPECT_GE(frames, 5) << r.output;
+  ASSERT_TRUE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+  const testing::DecodedVideo video = testing::decodeVideo(out);
+  EXPECT_EQ(static_cast<int>(video.frames.size()), frames);
+  EXPECT_EQ(video.width, 64);
+}
+
+TEST_F(InterruptTest, SigtermBehavesLikeSigint) {
+  const fs::path out = dir / "term.mp4";
+  const ProbeResult r = interruptProbe(out, 3, false, SIGTERM);
+  EXPECT_EQ(r.exitCode, 128 + SIGTERM) << r.output;
+  ASSERT_TRUE(fs::exists(out));
+  EXPECT_EQ(static_cast<int>(testing::decodeVideo(out).frames.size()), reportedFrames(r.output));
+}
+
+TEST_F(InterruptTest, InterruptBeforeAnyFrameLeavesNothing) {
+  const fs::path out = dir / "none.mp4";
+  const ProbeResult r = interruptProbe(out, 0, true, SIGINT);
+  EXPECT_EQ(r.exitCode, 128 + SIGINT) << r.output;
+  EXPECT_EQ(reportedFrames(r.output), 0);
+  EXPECT_TRUE(fs::is_empty(dir)) << "neither the MP4 nor its partial file";
+}
+
+TEST(InterruptFlagTest, RaisedSignalSetsTheFlag) {
+  installInterruptHandlers();
+  clearInterrupt();
+  EXPECT_FALSE(interrupted());
+  std::raise(SIGINT);  // handled: sets the flag instead of ending the test program
+  EXPECT_TRUE(interrupted());
+  EXPECT_EQ(interruptSignal(), SIGINT);
+  clearInterrupt();
+  EXPECT_FALSE(interrupted());
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+}  // namespace
+}  // namespace opensim::render
