@@ -1,6 +1,6 @@
-// The committed meshes as assimp 5.2 reads them (Triangulate | JoinIdenticalVertices, node
-// transforms applied): counts, welding, orientation, texture coordinates and the vertex order
-// a loader must undo to get the thesis's row-major particle numbering.
+// The committed meshes as assimp 5.2 reads them (Triangulate | JoinIdenticalVertices, the
+// root node's transform skipped as io::loadMesh does): counts, welding, orientation, texture
+// coordinates and the vertex order a loader must undo to get the thesis's row-major numbering.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -158,13 +158,15 @@ TEST(GridMesh, ThesisBlockedIndicesAreTheBorderAndTheEdge) {
   }
 }
 
-TEST(AseImport, RootNodeTurnsMaxZUpIntoYUp) {
-  // ASE stores 3ds Max's z-up axes; assimp puts (x, y, z) -> (x, z, -y) on the root node.
-  // A loader that ignores node transforms gets the grids standing in the plane z = 0.
+TEST(AseImport, FileHoldsYUpCoordinatesAndAssimpAddsARootRotation) {
+  // The files hold OpenSIM's y-up coordinates, as the thesis used them. Assimp's ASE importer
+  // still puts 3ds Max's z-up to y-up turn, (x, y, z) -> (x, z, -y), on the root node: a loader
+  // that applied it would stand the grids up in the plane z = 0, so it must skip it.
   const ImportedMesh m = importWithAssimp(kMeshes / "water_grid.ase");
-  const aiMatrix4x4& t = m.rootTransform;
-  EXPECT_EQ(t, aiMatrix4x4(1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1));
-  for (const aiVector3D& p : m.rawPositions) EXPECT_EQ(p.z, 0.0f);
+  EXPECT_EQ(m.rootTransform, aiMatrix4x4(1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1));
+  for (const aiVector3D& p : m.rawPositions) EXPECT_EQ(p.y, 0.0f);
+  const ImportedMesh obj = importWithAssimp(kMeshes / "water_grid.obj");
+  EXPECT_TRUE(obj.rootTransform.IsIdentity());
 }
 
 TEST(GeosphereMesh, IsAClosedIcosphereOfRadius50) {

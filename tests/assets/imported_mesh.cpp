@@ -13,7 +13,7 @@ namespace {
 
 void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
              ImportedMesh& out) {
-  const aiMatrix4x4 global = parent * node->mTransformation;
+  const aiMatrix4x4 global = node == scene->mRootNode ? parent : parent * node->mTransformation;
   aiMatrix3x3 rotation(global);
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];

@@ -1,5 +1,7 @@
 // A mesh as assimp hands it to a loader: aiImportFile with Triangulate | JoinIdenticalVertices,
-// every node's transform applied, meshes concatenated; and the same welded by position.
+// the transforms of the nodes below the root applied (not the root's own: for ASE it is
+// assimp's 3ds Max z-up to y-up rotation, which io::loadMesh skips too, since the files hold
+// OpenSIM's y-up coordinates), meshes concatenated; and the same welded by position.
 #pragma once
 
 #include <assimp/matrix4x4.h>
@@ -17,10 +19,10 @@ struct ImportedMesh {
   std::vector<aiVector3D> positions;     // node transforms applied
   std::vector<aiVector3D> normals;       // rotated with the nodes; empty when assimp made none
   std::vector<aiVector3D> uvs;           // channel 0, (u, v, 0)
-  std::vector<aiVector3D> rawPositions;  // as stored in the aiMesh, before node transforms
+  std::vector<aiVector3D> rawPositions;  // as stored in the aiMesh, before any node transform
   std::vector<std::array<int, 3>> faces;
   int meshCount = 0;
-  aiMatrix4x4 rootTransform;
+  aiMatrix4x4 rootTransform;  // reported, not applied
 };
 
 // Throws std::runtime_error with assimp's reason when the file does not import.

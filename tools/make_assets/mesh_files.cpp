@@ -24,13 +24,6 @@ std::string triple(const std::array<double, 3>& v) {
   return num(v[0]) + "\t" + num(v[1]) + "\t" + num(v[2]);
 }
 
-// OpenSIM (y up) to 3ds Max (z up): (x, y, z) -> (x, -z, y). Assimp's ASE importer gives the
-// scene's root node the inverse rotation, so a loader that applies node transforms gets the
-// OpenSIM coordinates back exactly (the rotation only moves and negates components).
-std::array<double, 3> toMaxAxes(const std::array<double, 3>& v) {
-  return {v[0], -v[2], v[1]};
-}
-
 void checkConsistent(const TriMesh& mesh) {
   const auto bad = [&](const std::string& what) {
     throw std::invalid_argument("mesh '" + mesh.name + "': " + what);
@@ -88,8 +81,7 @@ std::string toAse(const TriMesh& mesh, const MeshMaterial& material, const std::
   s += "\t\t*MESH_NUMFACES " + std::to_string(mesh.faces.size()) + "\n";
   s += "\t\t*MESH_VERTEX_LIST {\n";
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-    s += "\t\t\t*MESH_VERTEX " + std::to_string(i) + "\t" + triple(toMaxAxes(mesh.vertices[i])) +
-         "\n";
+    s += "\t\t\t*MESH_VERTEX " + std::to_string(i) + "\t" + triple(mesh.vertices[i]) + "\n";
   }
   s += "\t\t}\n\t\t*MESH_FACE_LIST {\n";
   for (size_t f = 0; f < mesh.faces.size(); ++f) {

@@ -17,8 +17,9 @@ struct MeshMaterial {
 
 // ASE text: one GEOMOBJECT with an identity NODE_TM, its vertex, face, texture-vertex and
 // texture-face lists, smoothing group 1 everywhere and material 0. Vertices are written in
-// 3ds Max's z-up axes, (x, y, z) -> (x, -z, y), as every ASE file is: assimp puts the z-up to
-// y-up rotation on the root node, so the mesh loads (node transforms applied) as built here.
+// OpenSIM's axes (y up), as the thesis used its files' coordinates. Assimp's ASE importer puts
+// a 3ds Max z-up to y-up rotation on the scene's root node; loaders must skip that one node
+// transform (io::loadMesh does) to get these coordinates back.
 std::string toAse(const TriMesh& mesh, const MeshMaterial& material, const std::string& comment);
 
 // OBJ text: v, vt and f v/vt lines, 1-based, the same vertex order as the TriMesh.
