@@ -37,7 +37,8 @@ struct MeshLoadOptions {
   std::optional<VertexOrder> order;
 };
 
-// Loads every triangle of every mesh in the file (node transforms applied), welded by
+// Loads every triangle of every mesh in the file (node transforms applied; for ASE in the
+// file's own axes, without the Z-up to Y-up rotation assimp adds at the root), welded by
 // position so that each position is one vertex (one particle); a welded vertex keeps the
 // texture coordinate of its first use. uvs are empty when the file has none.
 sim::Mesh loadMesh(const std::filesystem::path& path, const MeshLoadOptions& options = {});

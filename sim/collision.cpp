@@ -22,15 +22,26 @@ void checkAlpha(double alpha, const char* where) {
   }
 }
 
+// How many times the normal speed one step's acceleration adds (g h) a bounce must exceed
+// to be resolved. Reflecting the position lifts the particle by up to (1 + alpha)|v_n| h,
+// worth g (1 + alpha)|v_n| h of energy, while the bounce dissipates (1 - alpha^2) v_n^2 / 2:
+// below |v_n| = 2 g h / (1 - alpha) the discrete bounce need not lose energy (and Euler
+// gains about 2 g h a flight), which ends in endless micro-bounces. 2.5 / (1 - alpha)
+// clears both, capped so that nearly elastic particles keep bouncing visibly; an elastic
+// one (alpha = 1) settles only when the step's own acceleration undoes the bounce.
+double restingFactor(double alpha) {
+  return alpha >= 1.0 ? 1.0 : std::min(2.5 / (1.0 - alpha), 25.0);
+}
+
 // The response shared by planes and triangles, `plane` oriented so the particle came from
-// its positive side and d1 = plane.signedDistance(x) <= 0. A bounce the same step's own
-// acceleration would undo is a resting contact: end on the plane, normal velocity removed.
+// its positive side and d1 = plane.signedDistance(x) <= 0. A bounce too slow for the step
+// to resolve is a resting contact: end on the plane with the normal velocity removed.
 void respond(const Plane& plane, double alpha, const Eigen::Vector3d& v0, Eigen::Vector3d& x,
              Eigen::Vector3d& v) {
   const double d1 = plane.signedDistance(x);
   const double vn1 = plane.n.dot(v);
   const double gained = vn1 - plane.n.dot(v0);  // normal velocity this step added
-  if (gained < 0.0 && alpha * std::abs(vn1) <= -gained) {
+  if (gained < 0.0 && std::abs(vn1) <= -restingFactor(alpha) * gained) {
     x -= d1 * plane.n;
     if (vn1 < 0.0) v -= vn1 * plane.n;
     return;
@@ -166,8 +177,9 @@ bool PlaneCollider::collide(const Eigen::Vector3d& x0, const Eigen::Vector3d& v0
   const double tol = contactTolerance(plane, x0, x);
   const double d0 = plane.signedDistance(x0);
   const double d1 = plane.signedDistance(x);
-  // One-sided: from the positive side (or on the plane) into or onto it.
-  if (!(d0 >= -tol && d1 <= 0.0 && d0 > d1)) return false;
+  // One-sided: from the positive side (or on the plane) into or onto it, or ending on it
+  // with a velocity into it (Euler's step from rest on the plane moves x by h v = 0).
+  if (!(d0 >= -tol && d1 <= 0.0 && (d0 > d1 || (d1 >= -tol && plane.n.dot(v) < 0.0)))) return false;
   respond(plane, alpha, v0, x, v);
   return true;
 }
@@ -186,8 +198,8 @@ bool TriangleCollider::collide(const Eigen::Vector3d& x0, const Eigen::Vector3d&
   const Plane side = orientTowards(triangle.plane(), x0, x, tol);
   const double d0 = side.signedDistance(x0);
   const double d1 = side.signedDistance(x);
-  if (!(d0 >= -tol && d1 <= 0.0 && d0 > d1)) return false;
-  const double t = std::clamp(d0 / (d0 - d1), 0.0, 1.0);
+  if (!(d0 >= -tol && d1 <= 0.0 && (d0 > d1 || (d1 >= -tol && side.n.dot(v) < 0.0)))) return false;
+  const double t = d0 > d1 ? std::clamp(d0 / (d0 - d1), 0.0, 1.0) : 1.0;
   const Eigen::Vector3d point = x0 + t * (x - x0);
   const bool inside = test == InsideTest::EdgeFunctions ? triangle.contains(point, tolerance)
                                                         : triangle.containsByArea(point, tolerance);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -91,10 +92,12 @@ class Collider {
                        Eigen::Vector3d& v) const = 0;
 };
 
-// Resting contact: a step that starts on the surface, or whose bounce would be undone by
-// the same step's own acceleration (alpha |v'.n| <= -(v'.n - v0.n)), ends ON the surface
-// with its normal velocity removed instead of bouncing, so a particle resting on a plane
-// under gravity neither jitters nor sinks. Tangential velocity is kept (no friction).
+// Resting contact: a bounce too slow for the step to resolve, |v'.n| <= c(alpha) g_n h
+// with g_n h = -(v'.n - v0.n) the normal speed the step's own acceleration added, ends ON
+// the surface with its normal velocity removed, so bounces die out and a particle resting
+// on a plane under gravity neither jitters nor sinks. c = min(2.5 / (1 - alpha), 25), and
+// 1 for alpha = 1 (the reasoning is in collision.cpp). Tangential velocity is kept (no
+// friction). A step ending on the surface with a velocity into it responds too.
 
 // One-sided: particles coming from the positive side bounce; alpha = restitution.
 class PlaneCollider : public Collider {

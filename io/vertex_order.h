@@ -1,0 +1,28 @@
+// Renumbering the welded vertices of a loaded mesh (see VertexOrder in io/mesh_io.h).
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <vector>
+
+#include "sim/mesh.h"
+
+namespace opensim::io::detail {
+
+// The positions of the file's own vertex list, in file order: ASE *MESH_VERTEX lines
+// (objects concatenated in file order) or OBJ "v" lines. Empty for other formats.
+std::vector<Eigen::Vector3d> fileVertexList(const std::filesystem::path& path);
+
+// Renumbers `mesh` so that vertex i is file vertex i: every welded vertex is matched to the
+// first file vertex within `tolerance`; file vertices no face uses are added unconnected.
+// Throws MeshLoadError (naming `path`) when a vertex matches none.
+void applyFileOrder(sim::Mesh& mesh, const std::vector<Eigen::Vector3d>& fileVertices,
+                    const std::filesystem::path& path);
+
+// Renumbers `mesh` row-major over (z, x); rows of equal z within 1e-6 of the mesh's size.
+void applyRowMajorZX(sim::Mesh& mesh);
+
+// Renumbers by newIndex[old] (a permutation of 0..n-1 into 0..count-1, count >= n).
+void renumber(sim::Mesh& mesh, const std::vector<int>& newIndex, int count);
+
+}  // namespace opensim::io::detail

@@ -1,0 +1,16 @@
+# opensim_sim_tests: the simulation core (sim/) and mesh loading (io/).
+add_executable(opensim_sim_tests
+  collision_test.cpp
+  forces_test.cpp
+  integrator_convergence_test.cpp
+  integrator_test.cpp
+  mesh_io_test.cpp
+  mesh_test.cpp
+  simulation_test.cpp
+  voxel_grid_test.cpp
+)
+target_link_libraries(opensim_sim_tests PRIVATE opensim::sim opensim::io GTest::gtest_main
+                                                opensim_warnings)
+target_compile_definitions(opensim_sim_tests PRIVATE
+  OPENSIM_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(opensim_sim_tests)
