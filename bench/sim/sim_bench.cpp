@@ -8,6 +8,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "bench/sim/plain_loops.h"
 #include "sim/forces.h"
@@ -133,12 +134,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
       if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
-      times_[run.benchmark_name()] = run.GetAdjustedCPUTime();
+      const std::string name = run.benchmark_name();
+      if (times_.emplace(name, run.GetAdjustedCPUTime()).second) order_.push_back(name);
     }
   }
   void printRatios() const {
     std::printf("\n%-28s %14s %14s %10s\n", "case", "library", "plain loop", "ratio");
-    for (const auto& [name, libraryTime] : times_) {
+    for (const std::string& name : order_) {
+      const double libraryTime = times_.at(name);
       const auto at = name.find("_Library");
       if (at == std::string::npos) continue;
       std::string plainName = name;
@@ -155,6 +158,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
  private:
   std::map<std::string, double> times_;
+  std::vector<std::string> order_;  // as run
 };
 
 }  // namespace

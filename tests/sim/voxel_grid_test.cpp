@@ -55,7 +55,16 @@ TEST(VoxelGrid, RefusesZeroCountsAndSizes) {
                  "VoxelGrid: axis y needs a cell count >= 1 and a finite cell size > 0 and a "
                  "finite origin; got count 0, size 1, origin 0");
   }
-  EXPECT_THROW(VectorField({0, 0, 0}, {1, 0, 1}, {4, 4, 4}), std::invalid_argument);
+  try {
+    VectorField({0, 0, 0}, {1, 1, 0}, {4, 4, 4});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("axis z needs a cell count >= 1 and a finite cell size > 0"),
+        std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("size 0"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(VectorField({0, 0, 0}, {1, 1, -2}, {4, 4, 4}), std::invalid_argument);
   EXPECT_THROW(VectorField({0, 0, 0}, {NAN, 1, 1}, {4, 4, 4}), std::invalid_argument);
 }
