@@ -7,8 +7,10 @@
 //   sim.step(0.01);
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 
 #include "sim/collision.h"
 #include "sim/force.h"

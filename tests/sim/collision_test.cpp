@@ -99,6 +99,34 @@ TEST(PlaneCollider, BouncesDieOutAndTheParticleRestsWithoutJitterOrSinking) {
   }
 }
 
+// A step that ends exactly on the plane bounces there; the next step leaves it.
+TEST(PlaneCollider, StepEndingExactlyOnThePlaneBouncesOnce) {
+  Simulation sim(Integrator::Euler);
+  sim.particles().add({0, 1, 0}, {2, -1, 0});
+  sim.colliders().add<PlaneCollider>(kFloor, 0.5);
+  sim.run(2, 0.5);
+  EXPECT_EQ(sim.particles().position(0), Eigen::Vector3d(2, 0, 0));
+  EXPECT_EQ(sim.particles().velocity(0), Eigen::Vector3d(2, 0.5, 0));
+  EXPECT_EQ(sim.lastCollisions(), 1);
+  sim.step(0.5);
+  EXPECT_EQ(sim.lastCollisions(), 0);
+  EXPECT_EQ(sim.particles().position(0), Eigen::Vector3d(3, 0.25, 0));
+}
+
+// Moving parallel to the plane, on it or above it, never collides.
+TEST(PlaneCollider, MotionParallelToThePlaneNeverCollides) {
+  for (double height : {0.0, 0.3}) {
+    Simulation sim(Integrator::RK4);
+    sim.particles().add({0, height, 0}, {1, 0, -2});
+    sim.colliders().add<PlaneCollider>(kFloor, 0.8);
+    for (int s = 0; s < 100; ++s) {
+      sim.step(0.1);
+      ASSERT_EQ(sim.lastCollisions(), 0);
+      ASSERT_EQ(sim.particles().position(0).y(), height);
+    }
+  }
+}
+
 TEST(PlaneCollider, AParticleRestingOnThePlaneStaysThere) {
   for (double alpha : {0.0, 0.8, 1.0}) {
     Simulation sim(Integrator::RK4);
