@@ -66,6 +66,7 @@ Renderer::Impl::~Impl() {
       sphereVertices[1], sphereIndices[0], sphereIndices[1], sphereCentres, spriteCentres,
       spriteColours,     lineEndpoints,    textVertices,     textIndices};
   glDeleteVertexArrays(static_cast<GLsizei>(std::size(vaos)), vaos);
+  if (rawSampler) glDeleteSamplers(1, &rawSampler);
   glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
 }
 
@@ -122,8 +123,10 @@ void Renderer::beginFrame(const Camera& camera, const Background& background, co
   s.background->use();
   s.background->set("topColor", background.top);
   s.background->set("bottomColor", background.bottom);
+  constexpr int kBands = 48;  // 15 px each at 720p: the sRGB curve is linear enough within
+  s.background->set("bands", kBands);
   glBindVertexArray(s.emptyVao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 2 * (kBands + 1));
   // The background made every pixel opaque; keep alpha at 1 whatever is blended on top.
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   glEnable(GL_DEPTH_TEST);

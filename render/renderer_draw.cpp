@@ -55,6 +55,14 @@ void vec3Attribute(GLuint location, GLuint buffer, GLsizei stride, size_t offset
 
 void Renderer::Impl::createBuffers() {
   glGenVertexArrays(1, &emptyVao);
+  if (GLEW_EXT_texture_sRGB_decode) {
+    glGenSamplers(1, &rawSampler);
+    glSamplerParameteri(rawSampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glSamplerParameteri(rawSampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(rawSampler, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glSamplerParameteri(rawSampler, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glSamplerParameteri(rawSampler, GL_TEXTURE_SRGB_DECODE_EXT, GL_SKIP_DECODE_EXT);
+  }
 
   glGenVertexArrays(1, &meshVao);
   glBindVertexArray(meshVao);

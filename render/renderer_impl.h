@@ -18,6 +18,9 @@ struct Renderer::Impl {
   std::map<std::string, std::unique_ptr<Texture>> textures;
   std::unique_ptr<Texture> softSpot;
 
+  // Samples sRGB textures without decoding them (EXT_texture_sRGB_decode): sprites are
+  // blended in sRGB space, so decoding and re-encoding every fragment would be wasted work.
+  GLuint rawSampler = 0;
   GLuint emptyVao = 0;
   GLuint meshVao = 0, meshPositions = 0, meshNormals = 0, meshUvs = 0, meshIndices = 0;
   GLuint sphereVao[2] = {0, 0}, sphereVertices[2] = {0, 0}, sphereIndices[2] = {0, 0};

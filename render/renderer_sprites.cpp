@@ -73,8 +73,11 @@ void Renderer::drawSprites(std::span<const Vec3f> centres, std::span<const Color
   s.sprite->set("tex", 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, (tex ? tex : s.softSpot.get())->glName());
+  glBindSampler(0, s.rawSampler);  // 0 (none) keeps the texture's own decoding
+  s.sprite->set("texDecoded", s.rawSampler ? 0 : 1);
   s.applyBlend(blend);
   glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(centres.size()));
+  glBindSampler(0, 0);
   glDepthMask(GL_TRUE);
 }
 

@@ -1,12 +1,8 @@
 #version 330 core
-#include "color.glsl"
-in float screenY;
-uniform vec4 topColor;
-uniform vec4 bottomColor;
+in vec3 color;
 out vec4 fragColor;
 void main() {
-  vec3 c = mix(srgbToLinear(bottomColor.rgb), srgbToLinear(topColor.rgb), screenY);
   // A fixed +-0.5/255 dither pattern (same every frame) breaks the gradient's 8-bit banding.
   float noise = fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
-  fragColor = vec4(linearToSrgb(c) + (noise - 0.5) / 255.0, 1.0);
+  fragColor = vec4(color + (noise - 0.5) / 255.0, 1.0);
 }

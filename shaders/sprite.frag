@@ -3,6 +3,7 @@
 in vec2 corner;
 in vec4 color;  // sRGB
 uniform sampler2D tex;  // sRGB texture
+uniform int texDecoded;  // 1: the sampler decoded it to linear; 0: raw sRGB bytes
 uniform int disk;         // 1: a round point with an anti-aliased rim instead of the texture
 uniform float size;       // pixels, for the rim width of disks
 out vec4 fragColor;
@@ -13,6 +14,7 @@ void main() {
     fragColor = vec4(color.rgb, color.a * alpha);
   } else {
     vec4 t = texture(tex, vec2(corner.x * 0.5 + 0.5, 0.5 - corner.y * 0.5));
-    fragColor = vec4(color.rgb * linearToSrgb(t.rgb), color.a * t.a);
+    vec3 texColor = texDecoded != 0 ? linearToSrgb(t.rgb) : t.rgb;
+    fragColor = vec4(color.rgb * texColor, color.a * t.a);
   }
 }

@@ -116,6 +116,21 @@ TEST_F(DrawTest, AdditiveSpritesSumWhereTheyOverlap) {
   expectNear(at(img, column(-9.5f), row(0)), {0, 0, 0}, 0, "outside both");
 }
 
+TEST_F(DrawTest, SpriteTextureColourReachesTheScreen) {
+  // White sprite colour, opaque texel, additive over black: the pixel is the texel itself.
+  image::Image olive(8, 8);
+  for (int i = 0; i < 64; ++i) {
+    const std::uint8_t texel[4] = {100, 180, 40, 255};
+    std::copy(texel, texel + 4, olive.rgba.begin() + 4 * i);
+  }
+  const Texture tex(olive);
+  renderer.beginFrame(frontCamera(), blackBackground());
+  const Vec3f centre(0, 0, 0);
+  const Color white(1, 1, 1, 1);
+  renderer.drawSprites(std::span(&centre, 1), std::span(&white, 1), 8, &tex, Blend::Additive);
+  expectNear(at(renderer.finishFrame(), 32, 32), {100, 180, 40}, 1, "sprite centre");
+}
+
 TEST_F(DrawTest, AlphaSpritesAreSortedBackToFront) {
   image::Image whitePixels(8, 8);
   std::fill(whitePixels.rgba.begin(), whitePixels.rgba.end(), 255);
