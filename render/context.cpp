@@ -133,8 +133,8 @@ OffscreenContext::OffscreenContext(const ContextOptions& options)
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     color = makeRenderbuffer(GL_RGBA8, samples, options.width, options.height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-    depth = makeRenderbuffer(GL_DEPTH24_STENCIL8, samples, options.width, options.height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+    depth = makeRenderbuffer(GL_DEPTH_COMPONENT24, samples, options.width, options.height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
       throw RenderError("off-screen framebuffer " + size + " with " + std::to_string(samples) +

@@ -67,6 +67,8 @@ Renderer::Impl::~Impl() {
       spriteColours,     lineEndpoints,    textVertices,     textIndices};
   glDeleteVertexArrays(static_cast<GLsizei>(std::size(vaos)), vaos);
   if (rawSampler) glDeleteSamplers(1, &rawSampler);
+  if (backgroundFbo) glDeleteFramebuffers(1, &backgroundFbo);
+  if (backgroundColor) glDeleteRenderbuffers(1, &backgroundColor);
   glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
 }
 
@@ -111,26 +113,59 @@ void Renderer::beginFrame(const Camera& camera, const Background& background, co
   s.viewProjection = s.projection * s.view;
   s.inFrame = true;
 
-  glBindFramebuffer(GL_FRAMEBUFFER, s.context.drawFramebuffer());
   glViewport(0, 0, width(), height());
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glDepthMask(GL_TRUE);
-  glClearDepth(1.0);
-  glClear(GL_DEPTH_BUFFER_BIT);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
-  s.background->use();
-  s.background->set("topColor", background.top);
-  s.background->set("bottomColor", background.bottom);
-  constexpr int kBands = 48;  // 15 px each at 720p: the sRGB curve is linear enough within
-  s.background->set("bands", kBands);
-  glBindVertexArray(s.emptyVao);
-  glDrawArrays(GL_TRIANGLE_STRIP, 0, 2 * (kBands + 1));
+  if (!s.backgroundPainted || !s.paintedBackground.top.cwiseEqual(background.top).all() ||
+      !s.paintedBackground.bottom.cwiseEqual(background.bottom).all()) {
+    s.paintBackground(background);
+  }
+  // Copying the painted gradient is a memory copy; shading it anew every frame is not.
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.backgroundFbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.context.drawFramebuffer());
+  const int w = width(), h = height();
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, s.context.drawFramebuffer());
+  glDepthMask(GL_TRUE);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
   // The background made every pixel opaque; keep alpha at 1 whatever is blended on top.
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
+}
+
+void Renderer::Impl::paintBackground(const Background& colours) {
+  if (!backgroundFbo) {
+    glGenFramebuffers(1, &backgroundFbo);
+    glGenRenderbuffers(1, &backgroundColor);
+    glBindRenderbuffer(GL_RENDERBUFFER, backgroundColor);
+    const int w = context.width(), h = context.height();
+    if (context.samples() > 1) {
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, context.samples(), GL_RGBA8, w, h);
+    } else {
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, backgroundFbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              backgroundColor);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw RenderError("background framebuffer of " + std::to_string(w) + "x" + std::to_string(h) +
+                        " is incomplete (out of memory?)");
+    }
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, backgroundFbo);
+  background->use();
+  background->set("topColor", colours.top);
+  background->set("bottomColor", colours.bottom);
+  constexpr int kBands = 48;  // 15 px each at 720p: the sRGB curve is linear enough within
+  background->set("bands", kBands);
+  glBindVertexArray(emptyVao);
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 2 * (kBands + 1));
+  paintedBackground = colours;
+  backgroundPainted = true;
 }
 
 image::Image Renderer::finishFrame() {

@@ -31,6 +31,11 @@ struct Renderer::Impl {
   GLuint textVao = 0, textVertices = 0, textIndices = 0;
   GLsizei textIndexCapacity = 0;
 
+  // The background gradient, painted once into its own buffer and copied every frame.
+  GLuint backgroundFbo = 0, backgroundColor = 0;
+  bool backgroundPainted = false;
+  Background paintedBackground;
+
   // The current frame.
   bool inFrame = false;
   Camera camera;
@@ -46,6 +51,7 @@ struct Renderer::Impl {
   }
   void setLighting(ShaderProgram& program, const Material& material);
   void applyBlend(Blend blend);
+  void paintBackground(const Background& colours);
 };
 
 // Streams data into a buffer object (orphaning the old storage, so no stall on llvmpipe).
