@@ -3,10 +3,14 @@
 add_library(opensim_sim
   behaviour.cpp
   collision.cpp
+  dormand_prince.cpp
   force.cpp
+  force_jacobians.cpp
   forces.cpp
+  implicit_euler.cpp
   integrator.cpp
   mesh.cpp
+  ode_solver.cpp
   particle_system.cpp
   simulation.cpp
   spring.cpp

@@ -14,6 +14,8 @@
 
 namespace opensim::sim {
 
+class ForceJacobian;  // sim/force_jacobian.h
+
 class Force {
  public:
   virtual ~Force() = default;
@@ -34,6 +36,18 @@ class Force {
   // Refuses a force that does not fit the system (e.g. a spring naming particle 17 in a
   // system of 16), with a message naming both. Called by Simulation before stepping.
   virtual void validate(const ParticleSystem& /*system*/) const {}
+
+  // The implicit Euler step's hook: adds dF/dx and dF/dv of this force at (x, v, t) to
+  // `jacobian` and returns true, or returns false (the default) when the force gives no
+  // analytic Jacobian. The implicit step then differentiates such a force numerically in a
+  // small system and refuses it, naming it, in a large one (sim/implicit_euler.h).
+  virtual bool addJacobians(const ParticleSystem& /*system*/, const Eigen::Matrix3Xd& /*x*/,
+                            const Eigen::Matrix3Xd& /*v*/, double /*t*/,
+                            ForceJacobian& /*jacobian*/) const {
+    return false;
+  }
+  // True when addJacobians gives the Jacobians (so it never returns false).
+  virtual bool hasJacobians() const { return false; }
 
   virtual std::string name() const = 0;
 };

@@ -16,7 +16,7 @@
 namespace opensim::sim {
 
 // f = m g on every particle (the weight; the demos use g = (0, -9, 0)).
-// Potential -m g.x.
+// Potential -m g.x. Jacobians: zero (the implicit step's force at the start is exact).
 class ConstantAcceleration : public Force {
  public:
   explicit ConstantAcceleration(const Eigen::Vector3d& g);
@@ -25,23 +25,30 @@ class ConstantAcceleration : public Force {
                   double t, Eigen::Matrix3Xd& f) const override;
   std::optional<double> potentialEnergy(const ParticleSystem&,
                                         const Eigen::Matrix3Xd& x) const override;
+  bool addJacobians(const ParticleSystem&, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
+                    double t, ForceJacobian& jacobian) const override;
+  bool hasJacobians() const override { return true; }
   std::string name() const override { return "ConstantAcceleration"; }
 };
 using Weight = ConstantAcceleration;
 
-// f = -k v (air drag), k >= 0.
+// f = -k v (air drag), k >= 0. dF/dv = -k I.
 class Viscosity : public Force {
  public:
   explicit Viscosity(double k);
   double k;
   void accumulate(const ParticleSystem&, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
                   double t, Eigen::Matrix3Xd& f) const override;
+  bool addJacobians(const ParticleSystem&, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
+                    double t, ForceJacobian& jacobian) const override;
+  bool hasJacobians() const override { return true; }
   std::string name() const override { return "Viscosity"; }
 };
 
 // On particle 2 from 1: f = -G m1 m2 / r^2 * (x2 - x1)/r, every pair (C(n,2) evaluations).
 // `softening` eps replaces r^2 by r^2 + eps^2 (0 = the thesis's law; coincident particles
 // then give a non-finite state, which Simulation reports). Potential -G m1 m2 / r.
+// dF_j/dx_j = c (I / r^3 - 3 d d^T / r^5), d = x2 - x1, c = -G m1 m2: exact, indefinite.
 class PairwiseGravitation : public Force {
  public:
   explicit PairwiseGravitation(double G = 1.0, double softening = 0.0);
@@ -50,11 +57,15 @@ class PairwiseGravitation : public Force {
                   double t, Eigen::Matrix3Xd& f) const override;
   std::optional<double> potentialEnergy(const ParticleSystem&,
                                         const Eigen::Matrix3Xd& x) const override;
+  bool addJacobians(const ParticleSystem&, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
+                    double t, ForceJacobian& jacobian) const override;
+  bool hasJacobians() const override { return true; }
   std::string name() const override { return "PairwiseGravitation"; }
 };
 
 // On particle 2 from 1: f = C q1 q2 / r^2 * (x2 - x1)/r (like charges repel); the demo
-// uses C = 200, q = 1. Softening as above. Potential C q1 q2 / r.
+// uses C = 200, q = 1. Softening as above. Potential C q1 q2 / r. Jacobian as gravitation's
+// with c = C q1 q2.
 class PairwiseCoulomb : public Force {
  public:
   explicit PairwiseCoulomb(double C = 200.0, double softening = 0.0);
@@ -63,12 +74,18 @@ class PairwiseCoulomb : public Force {
                   double t, Eigen::Matrix3Xd& f) const override;
   std::optional<double> potentialEnergy(const ParticleSystem&,
                                         const Eigen::Matrix3Xd& x) const override;
+  bool addJacobians(const ParticleSystem&, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
+                    double t, ForceJacobian& jacobian) const override;
+  bool hasJacobians() const override { return true; }
   std::string name() const override { return "PairwiseCoulomb"; }
 };
 
 // Damped springs: on particle j, f = -[ks(|l| - r) + kd (vj - vi).l/|l|] l/|l|, l = xj - xi;
 // particle i gets -f. A spring of zero current length adds nothing (no direction).
-// Potential sum ks/2 (|l| - r)^2.
+// Potential sum ks/2 (|l| - r)^2. Jacobians (Baraff & Witkin 1998, with u = l/|l|):
+// dF_j/dx_j = -ks [u u^T + (1 - r/|l|)(I - u u^T)] - kd/|l| [u w^T + (w.u)(I - u u^T)],
+// w = (I - u u^T)(v_j - v_i), and dF_j/dv_j = -kd u u^T. ForceJacobian's symmetric-
+// definite form drops the damping's position term and clamps 1 - r/|l| at 0 (compressed).
 class SpringForce : public Force {
  public:
   explicit SpringForce(SpringList springs);
@@ -78,17 +95,24 @@ class SpringForce : public Force {
   std::optional<double> potentialEnergy(const ParticleSystem&,
                                         const Eigen::Matrix3Xd& x) const override;
   void validate(const ParticleSystem& system) const override;
+  bool addJacobians(const ParticleSystem&, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
+                    double t, ForceJacobian& jacobian) const override;
+  bool hasJacobians() const override { return true; }
   std::string name() const override { return "SpringForce"; }
 };
 
 // A voxel field: each particle gets the FORCE vector stored in the cell it is in (the
-// thesis's convention, independent of mass), nothing outside the grid.
+// thesis's convention, independent of mass), nothing outside the grid. Piecewise constant,
+// so its Jacobians are zero (the jump at a cell face is not linearised).
 class VoxelFieldForce : public Force {
  public:
   explicit VoxelFieldForce(VectorField field);
   VectorField field;
   void accumulate(const ParticleSystem&, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
                   double t, Eigen::Matrix3Xd& f) const override;
+  bool addJacobians(const ParticleSystem&, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
+                    double t, ForceJacobian& jacobian) const override;
+  bool hasJacobians() const override { return true; }
   std::string name() const override { return "VoxelFieldForce"; }
 };
 
@@ -130,6 +154,8 @@ class DistanceConstraintBehaviour : public BehaviourFunction {
 
 // f_a = -(ks C + kd dC/dt)^T dC/dx_a for each involved particle a, with dC/dt = J v.
 // Energy ks/2 C.C. `particles` lists the m particles in the function's argument order.
+// No analytic Jacobian (a behaviour function gives only its first derivative): the implicit
+// step differentiates it numerically.
 class BehaviourForce : public Force {
  public:
   BehaviourForce(std::shared_ptr<const BehaviourFunction> function, std::vector<int> particles,

@@ -8,12 +8,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/implicit_euler.h"
+
 namespace opensim::sim {
 namespace {
 
-constexpr std::array<Integrator, 6> kAll = {
-    Integrator::Euler,           Integrator::Heun,          Integrator::Midpoint, Integrator::RK4,
-    Integrator::SymplecticEuler, Integrator::VelocityVerlet};
+constexpr std::array<Integrator, 8> kAll = {Integrator::Euler,           Integrator::Heun,
+                                            Integrator::Midpoint,        Integrator::RK4,
+                                            Integrator::SymplecticEuler, Integrator::VelocityVerlet,
+                                            Integrator::Dopri5,          Integrator::ImplicitEuler};
 
 std::string validNames() {
   std::string names;
@@ -21,7 +24,9 @@ std::string validNames() {
     if (!names.empty()) names += ", ";
     names += name(m);
   }
-  return names + " (also modified-euler and rk2 for heun)";
+  return names +
+         " (also modified-euler and rk2 for heun, dormand-prince for dopri5, backward-euler for "
+         "implicit-euler)";
 }
 
 }  // namespace
@@ -44,6 +49,10 @@ std::string_view name(Integrator method) {
       return "symplectic-euler";
     case Integrator::VelocityVerlet:
       return "velocity-verlet";
+    case Integrator::Dopri5:
+      return "dopri5";
+    case Integrator::ImplicitEuler:
+      return "implicit-euler";
   }
   return "unknown";
 }
@@ -55,6 +64,8 @@ Integrator parseIntegrator(std::string_view text) {
   for (Integrator m : kAll)
     if (key == name(m)) return m;
   if (key == "modified-euler" || key == "rk2") return Integrator::Heun;
+  if (key == "dormand-prince") return Integrator::Dopri5;
+  if (key == "backward-euler") return Integrator::ImplicitEuler;
   throw std::invalid_argument("unknown integrator '" + std::string(text) +
                               "'; valid names: " + validNames());
 }
@@ -63,6 +74,7 @@ int order(Integrator method) {
   switch (method) {
     case Integrator::Euler:
     case Integrator::SymplecticEuler:
+    case Integrator::ImplicitEuler:
       return 1;
     case Integrator::Heun:
     case Integrator::Midpoint:
@@ -70,6 +82,8 @@ int order(Integrator method) {
       return 2;
     case Integrator::RK4:
       return 4;
+    case Integrator::Dopri5:
+      return 5;
   }
   return 0;
 }
@@ -78,6 +92,7 @@ int forceEvaluationsPerStep(Integrator method) {
   switch (method) {
     case Integrator::Euler:
     case Integrator::SymplecticEuler:
+    case Integrator::ImplicitEuler:
       return 1;
     case Integrator::Heun:
     case Integrator::Midpoint:
@@ -85,12 +100,36 @@ int forceEvaluationsPerStep(Integrator method) {
       return 2;
     case Integrator::RK4:
       return 4;
+    case Integrator::Dopri5:
+      return 6;
   }
   return 0;
 }
 
 bool needsSecondOrderSystem(Integrator method) {
-  return method == Integrator::SymplecticEuler || method == Integrator::VelocityVerlet;
+  return method == Integrator::SymplecticEuler || method == Integrator::VelocityVerlet ||
+         method == Integrator::ImplicitEuler;
+}
+
+bool isAdaptive(Integrator method) {
+  return method == Integrator::Dopri5;
+}
+
+std::optional<std::string> unsupportedReason(Integrator method, const ForceSet& forces,
+                                             int particles) {
+  if (method != Integrator::ImplicitEuler) return std::nullopt;
+  return ImplicitEuler::unsupportedReason(forces, particles);
+}
+
+bool supports(Integrator method, const ForceSet& forces, int particles) {
+  return !unsupportedReason(method, forces, particles);
+}
+
+std::vector<Integrator> applicableIntegrators(const ForceSet& forces, int particles) {
+  std::vector<Integrator> methods;
+  for (Integrator m : kAll)
+    if (supports(m, forces, particles)) methods.push_back(m);
+  return methods;
 }
 
 void checkStep(double dt, std::string_view where) {
@@ -105,12 +144,38 @@ void Solver::accelerations(const ParticleSystem& system, const ForceSet& forces,
                            const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, double t,
                            Eigen::Matrix3Xd& out) {
   forces.evaluate(system, x, v, t, out);
+  ++stats_.evaluations;
   // a = f / m; blocked particles have inverse mass 0, so they never accelerate.
   out.array().rowwise() *= system.inverseMasses().transpose().array();
 }
 
+void Solver::setMethod(Integrator method) {
+  if (method != method_) dopri_.reset();
+  method_ = method;
+}
+
+void Solver::setTolerances(const Tolerances& tolerances) {
+  tolerances.validate("Solver::setTolerances");
+  tolerances_ = tolerances;
+  dopri_.reset();
+}
+
+ImplicitEuler& Solver::implicitWorkspace() {
+  if (!implicit_.workspace) implicit_.workspace = std::make_shared<ImplicitEuler>();
+  return *implicit_.workspace;
+}
+
 void Solver::step(ParticleSystem& system, const ForceSet& forces, double dt) {
   stepWith(method_, system, forces, dt);
+}
+
+void Solver::advance(ParticleSystem& system, const ForceSet& forces, double duration) {
+  if (method_ == Integrator::Dopri5 && adaptive_) {
+    checkStep(duration, "Solver::advance");
+    dopri_.advance(system, forces, duration, tolerances_, stats_);
+  } else {
+    stepWith(method_, system, forces, duration);
+  }
 }
 
 void Solver::stepWith(Integrator method, ParticleSystem& system, const ForceSet& forces, double h) {
@@ -120,6 +185,10 @@ void Solver::stepWith(Integrator method, ParticleSystem& system, const ForceSet&
   Eigen::Matrix3Xd& v = system.velocities();
   const Eigen::Index n = x.cols();
   if (n == 0) return;
+  if (method == Integrator::Dopri5) return dopri_.step(system, forces, h, stats_);
+  if (method == Integrator::ImplicitEuler)
+    return implicitWorkspace().step(system, forces, h, stats_);
+  ++stats_.accepted;
   // Same-size resizes are no-ops: no allocation once the system's size is stable.
   xs_.resize(3, n);
   vs_.resize(3, n);
@@ -185,6 +254,9 @@ void Solver::stepWith(Integrator method, ParticleSystem& system, const ForceSet&
       accelerations(system, forces, x, vs_, t + h, acc_);
       v += (0.5 * h) * acc_;
       break;
+    case Integrator::Dopri5:
+    case Integrator::ImplicitEuler:
+      break;  // stepped above
   }
 }
 
@@ -216,19 +288,44 @@ Eigen::VectorXd solveOdeStep(Integrator method, const OdeFunction& f, double t,
       const Eigen::VectorXd k4 = h * f(t + h, y + k3);
       return y + (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0;
     }
+    case Integrator::Dopri5: {
+      DormandPrince dopri;
+      SolverStats stats;
+      Eigen::VectorXd out = y;
+      dopri.step([&f](double s, const Eigen::VectorXd& z, Eigen::VectorXd& dz) { dz = f(s, z); }, t,
+                 out, h, stats);
+      return out;
+    }
     case Integrator::SymplecticEuler:
     case Integrator::VelocityVerlet:
+    case Integrator::ImplicitEuler:
       break;
   }
   throw std::invalid_argument(std::string("solveOdeStep: ") + std::string(name(method)) +
                               " needs a position/velocity system; step a ParticleSystem with "
-                              "it, or use euler, heun, midpoint or rk4 for y' = f(t, y)");
+                              "it, or use euler, heun, midpoint, rk4 or dopri5 for y' = f(t, y)");
 }
 
 Eigen::VectorXd solveOde(Integrator method, const OdeFunction& f, double t0,
                          const Eigen::VectorXd& y0, double h, int steps) {
   Eigen::VectorXd y = y0;
   for (int s = 0; s < steps; ++s) y = solveOdeStep(method, f, t0 + s * h, y, h);
+  return y;
+}
+
+Eigen::VectorXd solveOdeAdaptive(const OdeFunction& f, double t0, const Eigen::VectorXd& y0,
+                                 double tEnd, const Tolerances& tolerances, SolverStats* stats) {
+  if (!(std::isfinite(t0) && std::isfinite(tEnd) && tEnd > t0)) {
+    std::ostringstream msg;
+    msg << "solveOdeAdaptive: need finite t0 < tEnd, got t0 = " << t0 << ", tEnd = " << tEnd;
+    throw std::invalid_argument(msg.str());
+  }
+  DormandPrince dopri;
+  SolverStats local;
+  Eigen::VectorXd y = y0;
+  dopri.advance([&f](double s, const Eigen::VectorXd& z, Eigen::VectorXd& dz) { dz = f(s, z); }, t0,
+                y, tEnd - t0, tolerances, local);
+  if (stats) *stats += local;
   return y;
 }
 

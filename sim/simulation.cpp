@@ -24,7 +24,13 @@ void Simulation::step(double dt) {
   // step goes non-finite.
   xBefore_ = system_.positions();
   vBefore_ = system_.velocities();
-  solver_.step(system_, forces_, dt);
+  try {
+    solver_.advance(system_, forces_, dt);
+  } catch (...) {
+    system_.positions() = xBefore_;
+    system_.velocities() = vBefore_;
+    throw;
+  }
   lastCollisions_ = colliders_.apply(system_, xBefore_, vBefore_);
   const double t = system_.time();
 

@@ -46,10 +46,16 @@ class Simulation {
 
   Integrator integrator() const { return solver_.method(); }
   void setIntegrator(Integrator method) { solver_.setMethod(method); }
+  // The solver: Dopri5's tolerances and adaptivity, and the step statistics.
+  Solver& solver() { return solver_; }
+  const Solver& solver() const { return solver_; }
 
-  // Throws std::invalid_argument for dt not finite and > 0 or a force that does not fit
-  // the system; SimulationError if the new state is not finite (the state is then left
-  // as it was before the step, so nothing non-finite is ever kept).
+  // Advances by dt: one step of the integrator, or, for the adaptive Dopri5, as many as its
+  // tolerances need, landing exactly on t + dt (so a frame boundary is never overstepped);
+  // then collides. Throws std::invalid_argument for dt not finite and > 0 or a force that
+  // does not fit the system (or that implicit Euler cannot linearise); SimulationError if
+  // the new state is not finite. On any exception the state is left as it was before the
+  // step, so nothing non-finite or half-stepped is ever kept.
   void step(double dt);
   // `steps` steps of dt.
   void run(int steps, double dt);
