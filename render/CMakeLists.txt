@@ -1,6 +1,14 @@
 # opensim::image — RGBA images, PNG files, image comparison (no GL).
 add_library(opensim_image
   image/image.cpp
+  image/compare.cpp
+  image/compare_alternates.cpp
+  image/compare_filter.cpp
+  image/compare_folders.cpp
+  image/compare_visual.cpp
+  image/flip.cpp
+  image/report.cpp
+  image/ssim.cpp
 )
 add_library(opensim::image ALIAS opensim_image)
 target_include_directories(opensim_image PUBLIC ${PROJECT_SOURCE_DIR})
