@@ -17,7 +17,9 @@ using namespace opensim::image;
 
 constexpr int kMatch = 0, kDiffer = 1, kError = 2;
 
-std::string verdictWord(const CompareResult& r) { return r.passed() ? "PASS" : "FAIL"; }
+std::string verdictWord(const CompareResult& r) {
+  return r.passed() ? "PASS" : "FAIL";
+}
 
 int comparePair(const CompareCommandArgs& args, std::ostream& out, std::ostream& err) {
   Image expected, actual;
@@ -46,9 +48,9 @@ int comparePair(const CompareCommandArgs& args, std::ostream& out, std::ostream&
   if (!args.reportDir.empty()) {
     ReportItem item{fs::path(args.actual).filename().string(), &expected, &actual, r,
                     "expected " + args.expected + ", actual " + args.actual};
-    const fs::path page = writeReport(args.reportDir, {item},
-                                      {"opensim compare", args.amplify, true,
-                                       args.options.flipPixelsPerDegree});
+    const fs::path page =
+        writeReport(args.reportDir, {item},
+                    {"opensim compare", args.amplify, true, args.options.flipPixelsPerDegree});
     out << "report: " << page.string() << "\n";
   }
   return r.passed() ? kMatch : kDiffer;
@@ -83,8 +85,7 @@ void writeFolderOutputs(const CompareCommandArgs& args, const FolderComparison& 
   std::vector<ReportItem> items;
   for (const FolderEntry& e : fc.entries) {
     ReportItem item{e.name, nullptr, nullptr, e.result, {}};
-    if (e.status == FolderEntry::Status::Compared &&
-        e.result->verdict != Verdict::Identical) {
+    if (e.status == FolderEntry::Status::Compared && e.result->verdict != Verdict::Identical) {
       images.emplace_back(loadImage(e.expected), loadImage(e.actual));
       item.expected = &images.back().first;
       item.actual = &images.back().second;
@@ -96,7 +97,8 @@ void writeFolderOutputs(const CompareCommandArgs& args, const FolderComparison& 
       }
     }
     if (e.alternates > 1) item.note = "compared against " + e.expected.filename().string();
-    if (e.status == FolderEntry::Status::MissingInActual) item.note = "missing from the actual folder";
+    if (e.status == FolderEntry::Status::MissingInActual)
+      item.note = "missing from the actual folder";
     if (e.status == FolderEntry::Status::ExtraInActual) item.note = "not in the expected folder";
     if (e.status == FolderEntry::Status::Error) item.note = "error: " + e.error;
     items.push_back(item);
@@ -132,8 +134,8 @@ int runCompare(const CompareCommandArgs& args, std::ostream& out, std::ostream& 
     }
     const bool dirE = fs::is_directory(args.expected, ec), dirA = fs::is_directory(args.actual, ec);
     if (dirE != dirA) {
-      err << "opensim compare: " << (dirE ? args.expected : args.actual)
-          << " is a folder but " << (dirE ? args.actual : args.expected)
+      err << "opensim compare: " << (dirE ? args.expected : args.actual) << " is a folder but "
+          << (dirE ? args.actual : args.expected)
           << " is not: give two image files or two folders\n";
       return kError;
     }
@@ -144,7 +146,9 @@ int runCompare(const CompareCommandArgs& args, std::ostream& out, std::ostream& 
   }
 }
 
-int runCompare(const CompareCommandArgs& args) { return runCompare(args, std::cout, std::cerr); }
+int runCompare(const CompareCommandArgs& args) {
+  return runCompare(args, std::cout, std::cerr);
+}
 
 void addCompareCommand(CLI::App& app, std::function<void(int)> setExit) {
   auto args = std::make_shared<CompareCommandArgs>();
@@ -159,13 +163,19 @@ void addCompareCommand(CLI::App& app, std::function<void(int)> setExit) {
   cmd->add_option("ACTUAL", args->actual, "Actual image (or folder)")->required();
   auto& o = args->options;
   cmd->add_option("--fail", o.fail, "A pixel fails when a channel differs by more (0-1)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--failpercent", o.failPercent, "Percentage of pixels allowed to fail")
-      ->capture_default_str()->check(CLI::Range(0.0, 100.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   cmd->add_option("--hardfail", o.hardFail, "Fail if any channel differs by more than this")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--allowfailures", o.allowFailures,
+                  "This many pixels may fail by any amount (overrides --hardfail)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--warn", o.warn, "Warning threshold (reported, never fails)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--warnpercent", o.warnPercent, "Percentage of pixels allowed over --warn")
       ->check(CLI::Range(0.0, 100.0));
   cmd->add_option("--hardwarn", o.hardWarn, "Warn if any channel differs by more than this")
@@ -178,12 +188,14 @@ void addCompareCommand(CLI::App& app, std::function<void(int)> setExit) {
                   "0.10 for flip, one just-noticeable colour step; 0.05 for ssim)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--ppd", o.flipPixelsPerDegree, "FLIP viewing condition, pixels per degree")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--diff", args->diffPath,
                   "Write the amplified difference image here (a folder for folders)");
   cmd->add_option("--report", args->reportDir, "Write a self-contained HTML report into DIR");
   cmd->add_option("--amplify", args->amplify, "Gain of the difference image")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("-q,--quiet", args->quiet, "Print only what differs");
   cmd->callback([args, metric, setExit] {
     args->options.metric = parseMetric(*metric);

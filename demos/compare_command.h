@@ -17,12 +17,12 @@ class App;
 namespace opensim::demos {
 
 struct CompareCommandArgs {
-  std::string expected, actual;    // two image files, or two folders
-  image::CompareOptions options;   // thresholds and metric (idiff's defaults)
-  std::string diffPath;            // a PNG (files) or a folder (folders); empty: none
-  std::string reportDir;           // folder for the HTML report; empty: none
-  double amplify = 10;             // difference image gain
-  bool quiet = false;              // print only failures and errors
+  std::string expected, actual;   // two image files, or two folders
+  image::CompareOptions options;  // thresholds and metric (idiff's defaults)
+  std::string diffPath;           // a PNG (files) or a folder (folders); empty: none
+  std::string reportDir;          // folder for the HTML report; empty: none
+  double amplify = 10;            // difference image gain
+  bool quiet = false;             // print only failures and errors
 };
 
 // Runs the comparison; results go to `out`, errors to `err`. Returns the exit code.
