@@ -1,0 +1,31 @@
+# opensim::image tests: the comparison tiers, FLIP and SSIM against direct evaluations,
+# alternates, folders, the report, the compare command, and agreement with idiff.
+find_program(OPENSIM_IDIFF idiff)  # openimageio-tools; the agreement test fails without it
+if(NOT OPENSIM_IDIFF)
+  set(OPENSIM_IDIFF /usr/bin/idiff)
+endif()
+
+# The compare command, built here for the tests and the standalone tool; the opensim
+# program links the same source through opensim::demos.
+add_library(opensim_compare_command STATIC ${PROJECT_SOURCE_DIR}/demos/compare_command.cpp)
+target_link_libraries(opensim_compare_command PUBLIC opensim::image PRIVATE opensim_warnings)
+
+add_executable(opensim_compare compare_main.cpp)
+target_link_libraries(opensim_compare PRIVATE opensim_compare_command opensim_warnings)
+
+add_executable(opensim_image_tests
+  compare_command_test.cpp
+  compare_files_test.cpp
+  compare_tiers_test.cpp
+  fastmath_test.cpp
+  flip_test.cpp
+  idiff_agreement_test.cpp
+  ssim_test.cpp
+)
+target_link_libraries(opensim_image_tests PRIVATE opensim_compare_command GTest::gtest_main
+                      opensim_warnings)
+target_compile_definitions(opensim_image_tests PRIVATE
+  OPENSIM_IDIFF="${OPENSIM_IDIFF}"
+  OPENSIM_COMPARE_TOOL="$<TARGET_FILE:opensim_compare>")
+add_dependencies(opensim_image_tests opensim_compare)
+gtest_discover_tests(opensim_image_tests DISCOVERY_TIMEOUT 60)
