@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <thread>
 
 #include "render/image/compare.h"
 #include "tests/image/test_images.h"
@@ -114,13 +115,20 @@ BENCHMARK(BM_LoadAndCompare_FLIP)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Idiff_Process)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Idiff_Startup)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
 
-// Prints the usual table, remembering each benchmark's real time for the summary.
+// Prints the usual table, remembering each benchmark's real time (the median when run
+// with repetitions) for the summary.
 class Recorder : public benchmark::ConsoleReporter {
  public:
-  std::map<std::string, double> ms;
+  std::map<std::string, double> ms, cpuMs;  // wall and CPU time of this thread
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
-      if (!r.error_occurred) ms[r.benchmark_name()] = r.GetAdjustedRealTime();  // in ms
+      const std::string name = r.run_name.function_name;
+      if (r.error_occurred) continue;
+      const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+      if (median || (r.run_type == Run::RT_Iteration && !ms.count(name))) {
+        ms[name] = r.GetAdjustedRealTime();
+        cpuMs[name] = r.GetAdjustedCPUTime();
+      }
     }
     ConsoleReporter::ReportRuns(runs);
   }
@@ -132,26 +140,34 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   Recorder rec;
   benchmark::RunSpecifiedBenchmarks(&rec);
-  auto get = [&](const char* prefix) {
-    for (const auto& [name, v] : rec.ms)
-      if (name.rfind(prefix, 0) == 0) return v;
-    return -1.0;
+  auto get = [&](const char* name, bool cpu = false) {
+    const auto& m = cpu ? rec.cpuMs : rec.ms;
+    const auto it = m.find(name);
+    return it == m.end() ? -1.0 : it->second;
   };
-  const double flip = get("BM_Compare_FLIP"), ssim = get("BM_Compare_SSIM"),
-               pixel = get("BM_Compare_Pixel"), e2e = get("BM_LoadAndCompare_FLIP"),
-               idiff = get("BM_Idiff_Process"), startup = get("BM_Idiff_Startup");
-  std::printf("\n%dx%d pair, single thread:\n", kW, kH);
-  std::printf("  pixel tier only        %8.2f ms\n", pixel);
-  std::printf("  with FLIP tier         %8.2f ms  (target < 50 ms: %s)\n", flip,
+  const double flip = get("BM_Compare_FLIP"), flipCpu = get("BM_Compare_FLIP", true);
+  const double e2e = get("BM_LoadAndCompare_FLIP"), pixel = get("BM_Compare_Pixel");
+  const double idiff = get("BM_Idiff_Process"), startup = get("BM_Idiff_Startup");
+  double load[1] = {-1};
+  getloadavg(load, 1);
+  // Under load the wall time also counts the time this process waited for a core; the
+  // CPU time is what the comparison itself costs.
+  std::printf("\n%dx%d pair, single thread, load average %.1f on %u cores (wall / CPU):\n", kW, kH,
+              load[0], std::thread::hardware_concurrency());
+  for (const char* n :
+       {"BM_Compare_Pixel", "BM_Compare_FLIP", "BM_Compare_SSIM", "BM_LoadAndCompare_FLIP"}) {
+    std::printf("  %-24s %8.2f / %6.2f ms\n", n + 3, get(n), get(n, true));
+  }
+  std::printf("  FLIP tier target < 50 ms: %s by CPU time, %s by wall time\n",
+              flipCpu > 0 && flipCpu < 50 ? "met" : "NOT met",
               flip > 0 && flip < 50 ? "met" : "NOT met");
-  std::printf("  with SSIM tier         %8.2f ms\n", ssim);
-  std::printf("  read PNGs + FLIP       %8.2f ms\n", e2e);
   if (idiff > 0) {
-    std::printf("  idiff process          %8.2f ms  (start-up alone %.2f ms)\n", idiff, startup);
-    std::printf(
-        "  idiff / ours, end to end: %.1fx; idiff minus start-up / ours in memory "
-        "(pixel tier): %.1fx\n",
-        idiff / e2e, (idiff - startup) / pixel);
+    std::printf("  idiff process            %8.2f ms wall (start-up alone %.2f ms)\n", idiff,
+                startup);
+    std::printf("  idiff / ours end to end (read PNGs + compare, FLIP tier included): %.1fx\n",
+                idiff / e2e);
+    std::printf("  idiff minus its start-up / our pixel tier in memory: %.1fx\n",
+                (idiff - startup) / pixel);
   }
   benchmark::Shutdown();
   return 0;

@@ -3,7 +3,7 @@
 // The project builds without -ffast-math, so GCC will not vectorise loops that call
 // std::sqrt / std::pow / std::cbrt (errno) or contain float selects (trapping math).
 // These replacements use only +, *, / and integer bit operations, which it
-// does vectorise. Accuracy (tests/image/fastmath_test.cpp): exp2 and sqrt within 1e-6
+// does vectorise. Accuracy (tests/image/fastmath_test.cpp): exp2, sqrt, cbrt within 1e-6
 // relative, log2 within 1e-7 + 6e-8 |log2 x| absolute, pow accordingly; far finer than
 // the metrics' own meaning (FLIP and SSIM are read to about 3 digits).
 #pragma once
@@ -87,14 +87,18 @@ inline float fastSqrt(float x) {
   return select(x > 0.0f, s * y, 0.0f);
 }
 
-// Cube root of x in [1e-30, 1e30] without a division: 1/cbrt by a bit-level first guess
-// (error < 6%) and four Newton steps y <- y (4 - x y^3) / 3, then cbrt(x) = x y^2.
+// Cube root of x in [1e-30, 1e30] without a division: y ~ x^(-1/3) from a bit-level first
+// guess (error < 3.5%), then two third-order steps y <- y (1 + e/3 + 2e^2/9), e = 1 - x y^3
+// (the series of (1 - e)^(-1/3); error 3.5% -> 2e-4 -> float rounding), cbrt(x) = x y^2.
 inline float fastCbrt(float x) {
   const float s = maxf(x, 1e-30f);
-  // Dividing the bits by 3 in float (24 bits are plenty for a 6% guess) vectorises better.
+  // Dividing the bits by 3 in float (24 bits are plenty for a guess) vectorises better.
   const float third = static_cast<float>(std::bit_cast<std::int32_t>(s)) * (1.0f / 3.0f);
   float y = std::bit_cast<float>(0x54a21d2a - static_cast<std::int32_t>(third));
-  for (int i = 0; i < 4; ++i) y = y * (4.0f - s * y * y * y) * (1.0f / 3.0f);
+  for (int i = 0; i < 2; ++i) {
+    const float e = 1.0f - s * y * y * y;
+    y = y + y * e * ((1.0f / 3.0f) + e * (2.0f / 9.0f));
+  }
   return select(x > 0.0f, s * y * y, 0.0f);
 }
 

@@ -1,7 +1,9 @@
 #include "render/image/flip.h"
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -194,15 +196,18 @@ const OpponentTables& opponentTables() {
 }
 
 // Converts columns clamp(xStart + j) of row y of one image to Y, Cx, Cz rows.
+static_assert(std::endian::native == std::endian::little, "toYCxCzRow reads RGBA as one word");
 void toYCxCzRow(const Image& img, int y, int xStart, int count, float* __restrict Y,
                 float* __restrict Cx, float* __restrict Cz) {
   const OpponentTables& o = opponentTables();
   const std::uint8_t* row = img.pixel(0, y);
   for (int j = 0; j < count; ++j) {
     const std::uint8_t* p = row + 4 * std::clamp(xStart + j, 0, img.width - 1);
+    std::uint32_t px;
+    std::memcpy(&px, p, 4);  // one load; RGBA in memory order (little-endian)
     v4 s;
-    if (p[3] == 255) {  // opaque: the usual case, no association
-      s = o.t[0][p[0]] + o.t[1][p[1]] + o.t[2][p[2]];
+    if ((px >> 24) == 255) {  // opaque: the usual case, no association
+      s = o.t[0][px & 255] + o.t[1][(px >> 8) & 255] + o.t[2][(px >> 16) & 255];
     } else {
       s = o.t[0][detail::associated(p, 0)] + o.t[1][detail::associated(p, 1)] +
           o.t[2][detail::associated(p, 2)];

@@ -32,7 +32,7 @@ TEST(FastMath, Exp2IsRelativelyAccurate) {
   }
 }
 
-TEST(FastMath, PowCbrtAndSqrtOverTheRangesTheMetricsUse) {
+TEST(FastMath, PowCbrtAndSqrtAreRelativelyAccurate) {
   sweep(1e-8, 1e3, [](float x) {
     for (float y : {1.0f / 3, 0.5f, 0.7f, 0.05f, 1.0f}) {
       // log2 carries <= 1e-7 * |log2 x| absolute into the exponent: relative error of x^y.
@@ -41,8 +41,13 @@ TEST(FastMath, PowCbrtAndSqrtOverTheRangesTheMetricsUse) {
     }
     ASSERT_NEAR(fastSqrt(x) / std::sqrt(double(x)), 1.0, kRelative) << x;
   });
+  sweep(1e-30, 1e30, [](float x) {
+    ASSERT_NEAR(fastCbrt(x) / std::cbrt(double(x)), 1.0, kRelative) << x;
+    ASSERT_NEAR(fastSqrt(x) / std::sqrt(double(x)), 1.0, kRelative) << x;
+  });
   EXPECT_EQ(fastPow(0.0f, 0.7f), 0.0f);
   EXPECT_EQ(fastSqrt(0.0f), 0.0f);
+  EXPECT_EQ(fastCbrt(0.0f), 0.0f);
 }
 
 TEST(FastMath, SelectMinMax) {
