@@ -6,9 +6,11 @@ if(NOT OPENSIM_IDIFF)
 endif()
 
 # The compare command, built here for the tests and the standalone tool; the opensim
-# program links the same source through opensim::demos.
+# program compiles the same source into opensim::demos.
+find_package(CLI11 REQUIRED)
 add_library(opensim_compare_command STATIC ${PROJECT_SOURCE_DIR}/demos/compare_command.cpp)
-target_link_libraries(opensim_compare_command PUBLIC opensim::image PRIVATE opensim_warnings)
+target_link_libraries(opensim_compare_command PUBLIC opensim::image CLI11::CLI11
+                      PRIVATE opensim_warnings)
 
 add_executable(opensim_compare compare_main.cpp)
 target_link_libraries(opensim_compare PRIVATE opensim_compare_command opensim_warnings)
