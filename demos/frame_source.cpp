@@ -1,0 +1,72 @@
+#include "demos/frame_source.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "render/renderer.h"
+
+namespace opensim::demos {
+
+int frameCount(double seconds, int fps) {
+  return std::max(1, int(std::lround(seconds * fps)));
+}
+
+int frameAt(double seconds, int fps, int frames) {
+  return std::clamp(int(std::lround(seconds * fps)), 0, frames - 1);
+}
+
+std::string stillName(const std::string& demo, int frame) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "_%05d.png", frame);
+  return demo + buf;
+}
+
+namespace {
+std::string timeAndSolver(const Demo& demo) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "t = %6.2f s   %s", demo.time(), demo.solverLabel().c_str());
+  return buf;
+}
+}  // namespace
+
+void drawTitle(render::Renderer& r, const DemoInfo& info, const Demo& demo, int height) {
+  const float big = std::max(10.0f, float(height) / 24.0f),
+              small = std::max(8.0f, float(height) / 34.0f);
+  const int margin = std::max(4, height / 40);
+  const render::Color white(1, 1, 1, 0.95f), grey(0.8f, 0.85f, 0.9f, 0.85f);
+  r.drawText(margin, margin, info.title + "  (thesis " + info.section + ")", big, white);
+  r.drawText(margin, margin + int(big * 1.3f), timeAndSolver(demo), small, grey);
+}
+
+image::Image drawFrame(const DemoInfo& info, const Demo& demo, DrawContext& context) {
+  demo.draw(context);
+  drawTitle(context.renderer, info, demo, context.height);
+  return context.renderer.finishFrame();
+}
+
+FrameSource::FrameSource(const DemoInfo& info, std::unique_ptr<Demo> demo, int fps)
+    : info_(info), demo_(std::move(demo)), fps_(fps) {
+  if (!demo_) throw std::invalid_argument("FrameSource: " + info.name + ": no demo given");
+  if (fps <= 0) {
+    throw std::invalid_argument("FrameSource: " + info.name + ": fps must be > 0, got " +
+                                std::to_string(fps));
+  }
+}
+
+void FrameSource::advanceTo(int frame) {
+  if (frame < frame_) {
+    throw std::invalid_argument("FrameSource: " + info_.name + ": frame " + std::to_string(frame) +
+                                " is before the current frame " + std::to_string(frame_) +
+                                " (a run only goes forward)");
+  }
+  for (; frame_ < frame; ++frame_) demo_->step(1.0 / fps_);
+}
+
+image::Image FrameSource::render(int frame, DrawContext& context) {
+  advanceTo(frame);
+  return drawFrame(info_, *demo_, context);
+}
+
+}  // namespace opensim::demos
