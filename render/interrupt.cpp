@@ -10,8 +10,14 @@ namespace {
 std::atomic<int> caughtSignal{0};
 static_assert(std::atomic<int>::is_always_lock_free);
 
+// The first signal asks the frame loop to stop cleanly; a second one means "now": the
+// default action ends the process (the final file name is still never half-written, as
+// everything in progress lives under a temporary name).
 extern "C" void onInterrupt(int signalNumber) {
-  caughtSignal.store(signalNumber);
+  if (caughtSignal.exchange(signalNumber) != 0) {
+    std::signal(signalNumber, SIG_DFL);
+    std::raise(signalNumber);
+  }
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 
 namespace opensim::render {
 
-// Installs handlers for SIGINT and SIGTERM that set the flag (async-signal-safe).
+// Installs handlers for SIGINT and SIGTERM that set the flag (async-signal-safe). A second
+// signal while the flag is set ends the process at once (default action).
 void installInterruptHandlers();
 // True once either signal arrived (or requestInterrupt() was called).
 bool interrupted();

@@ -1,7 +1,9 @@
 // A frame loop shaped like the program's: render, add to the MP4, check interrupted().
-// Usage: opensim_render_interrupt_probe <out.mp4> <frames before "ready"> [wait]
+// Usage: opensim_render_interrupt_probe <out.mp4> <frames before "ready"> [wait|stall]
 // Prints "ready" after that many frames (with "wait": before any frame, then idles until a
-// signal arrives), and on interruption "frames N"; exits with 128 + the signal.
+// signal arrives), and on interruption "frames N"; exits with 128 + the signal. With
+// "stall" it prints "stalled" when interrupted and hangs instead of finishing, as a stuck
+// encoder would: only a second signal ends it.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -21,7 +23,8 @@ int main(int argc, char** argv) {
   }
   installInterruptHandlers();
   const int readyAfter = std::atoi(argv[2]);
-  const bool waitFirst = argc > 3 && std::string(argv[3]) == "wait";
+  const std::string mode = argc > 3 ? argv[3] : "";
+  const bool waitFirst = mode == "wait";
   try {
     OffscreenContext context({64, 64, 4});
     Renderer renderer(context, OPENSIM_SHADER_DIR);
@@ -41,6 +44,11 @@ int main(int argc, char** argv) {
         std::printf("ready\n");
         std::fflush(stdout);
       }
+    }
+    if (interrupted() && mode == "stall") {
+      std::printf("stalled\n");
+      std::fflush(stdout);
+      for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     if (interrupted()) {
       // Keep what was done: a playable file of the frames so far (or nothing if none).
