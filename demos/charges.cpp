@@ -2,6 +2,9 @@
 // blocked; the inner two feel only Coulomb forces and oscillate about their equilibrium.
 // This file is the template every demo follows: parameters, scene set-up in the
 // constructor (as in the thesis's listing), a step, a draw, and an entry for registry.cpp.
+#include <array>
+#include <cmath>
+
 #include "demos/drawing.h"
 #include "demos/particle_demo.h"
 #include "sim/forces.h"
@@ -27,16 +30,39 @@ class ChargesDemo : public ParticleDemo {
 
   void draw(DrawContext& c) const override {
     auto& r = c.renderer;
-    r.beginFrame(render::Camera::orbit({0, 0, 0}, 30, 0, 12));
+    const float sway = 12 * std::sin(0.2f * float(time()));  // a slow sway, from simulated time
+    r.beginFrame(render::Camera::orbit({0, 0, 0}, 25, sway, 14));
     r.drawGround(-4, 40, 2);
     const auto& ps = particles();
     const auto x = toFloat(ps.positions());
-    r.drawSpheres({x.data() + 1, 2}, 0.7f, {1.0f, 0.85f, 0.3f, 1});   // free charges
-    r.drawSpheres({x.data(), 1}, 0.9f, {0.55f, 0.6f, 0.7f, 1});       // blocked
+    r.drawSpheres({x.data() + 1, 2}, 0.7f, {1.0f, 0.85f, 0.3f, 1});  // free charges
+    r.drawSpheres({x.data(), 1}, 0.9f, {0.55f, 0.6f, 0.7f, 1});      // blocked
     r.drawSpheres({x.data() + 3, 1}, 0.9f, {0.55f, 0.6f, 0.7f, 1});
     r.drawLines(std::vector<render::Vec3f>{{-12, 0, 0}, {12, 0, 0}}, {0.5f, 0.5f, 0.55f, 0.6f}, 1);
+    // Ticks at the equilibrium +-x_e the inner pair swings about.
+    const float e = float(equilibrium_);
+    r.drawLines(
+        std::vector<render::Vec3f>{{-e, -1.2f, 0}, {-e, 1.2f, 0}, {e, -1.2f, 0}, {e, 1.2f, 0}},
+        {0.45f, 0.9f, 0.55f, 0.8f}, 2);
+    const std::array<render::Color, 1> glow{render::Color(1.0f, 0.75f, 0.3f, 0.35f)};
+    r.drawSprites({x.data() + 1, 2}, glow, 3.2f, nullptr, render::Blend::Additive);
     drawParticleOverlays(r, sim_, c.overlays, 4.0f);
   }
+
+ private:
+  // Where the inner pair would rest: 1/(10-x)^2 = 1/(2x)^2 + 1/(10+x)^2 (equal charges, the
+  // fixed ones at -10 and 10), by bisection; the net force falls from +inf at 0 to -inf at 10.
+  static double equilibrium() {
+    double lo = 0.01, hi = 9.99;
+    for (int i = 0; i < 100; ++i) {
+      const double x = 0.5 * (lo + hi);
+      const double net = 1 / (4 * x * x) + 1 / ((10 + x) * (10 + x)) - 1 / ((10 - x) * (10 - x));
+      (net > 0 ? lo : hi) = x;
+    }
+    return 0.5 * (lo + hi);
+  }
+
+  double equilibrium_ = equilibrium();
 };
 
 }  // namespace

@@ -21,6 +21,12 @@ DemoInfo reconstructionDemo();  // 5.3
 const std::vector<DemoInfo>& registry() {
   static const std::vector<DemoInfo> demos = {
       chargesDemo(),
+      planetsDemo(),
+      ropeDemo(),
+      waterDemo(),
+      fireballDemo(),
+      clothDemo(),
+      reconstructionDemo(),
   };
   return demos;
 }

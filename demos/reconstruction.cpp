@@ -1,0 +1,119 @@
+// 3D reconstruction of a sphere (thesis 5.3). A force field stored in a voxel grid converges
+// on the surface of a sphere of radius r; a cube of particles joined by springs, put at the
+// centre, swells into that sphere. In real use the field would come from images (edges, a
+// gradient vector flow); here it is made from f = (C - Cijk)/|C - Cijk| (|C - Cijk| - r) k.
+// Viscosity keeps the particles from oscillating about the surface.
+#include <cmath>
+#include <cstdio>
+
+#include "demos/drawing.h"
+#include "demos/field_drawing.h"
+#include "demos/particle_demo.h"
+#include "io/mesh_io.h"
+#include "sim/forces.h"
+#include "sim/spring_system.h"
+
+namespace opensim::demos {
+namespace {
+
+class ReconstructionDemo : public ParticleDemo {
+ public:
+  ReconstructionDemo(const Params& p, const Assets& assets)
+      : ParticleDemo(p), timelapse_(p.real("timelapse")) {
+    // Import::ASEFileToMesh("./Meshes/cube.ase", mesh): a cube of edge 100 ...
+    mesh_ = io::loadMesh(assets.file("meshes/cube.ase"));
+    // ... scaled by 0.4 (matrix.set(0.4, ...); mesh *= matrix): edge 40.
+    mesh_ *= Eigen::Affine3d(Eigen::Scaling(p.real("scale")));
+    // ss.createFromMesh(mesh, 0, 0.002, 0.001); mesh.assignToParticleSystem(ss). Mode 0 is
+    // the thesis's SPRINGSYSTEM_USE_MESH_SIZE: rest length = the edge's length in the mesh.
+    auto& ps = sim_.particles();
+    sim::addParticlesFromMesh(ps, mesh_, p.real("mass"));
+    springs_ = sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"),
+                                    p.real("kd"));
+    sim_.forces().add<sim::SpringForce>(springs_);
+
+    // voxel.setOrigen(-100,-100,-100); setSize(100,100,100); setVoxelSize(2,2,2); every
+    // cell (i, j, k) holds (C - Cijk).normalize() * ((C - Cijk).modul() - r) * 0.02, with C
+    // the grid's centre and r a quarter of its side (50).
+    sim::VectorField grid({-100, -100, -100}, {2, 2, 2}, {100, 100, 100});
+    const Eigen::Vector3d centre = grid.centre();
+    field_ = &sim_.forces()
+                  .add<sim::VoxelFieldForce>(sim::sphereSurfaceField(
+                      std::move(grid), centre, p.real("radius"), p.real("gain")))
+                  .field;
+    // Force::viscosity(*ps, 0.2): no oscillation about the sphere's surface.
+    sim_.forces().add<sim::Viscosity>(p.real("viscosity"));
+  }
+
+  // The swelling takes about a minute of simulated time (its rate is viscosity / 2m, see
+  // docs/demos/reconstruction.md), so each video second shows `timelapse` of them.
+  void step(double frameSeconds) override { ParticleDemo::step(frameSeconds * timelapse_); }
+
+  std::string solverLabel() const override {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, ", time-lapse x%g", timelapse_);
+    return ParticleDemo::solverLabel() + buf;
+  }
+
+  void draw(DrawContext& c) const override {
+    auto& r = c.renderer;
+    const float azimuth = 35.0f + 4.0f * float(time());  // about one turn per minute simulated
+    r.beginFrame(render::Camera::orbit({0, 0, 0}, 235, azimuth, 22),
+                 render::Background{{0.20f, 0.22f, 0.28f, 1}, {0.05f, 0.05f, 0.07f, 1}},
+                 render::Light{{-0.5f, -0.9f, -0.4f}, {1, 1, 1}, 0.3f});
+    if (c.overlays.field) {
+      drawFieldBox(r, *field_);
+      // The equatorial layer, within the sphere the grid inscribes: inside the sphere the
+      // vectors point out, outside they point in.
+      drawFieldArrows(r, *field_, {4, 1, 98}, 6.0f);
+    }
+
+    sim::Mesh shape = mesh_;
+    sim::updateMeshFromParticles(shape, particles());
+    render::Material skin;
+    skin.texture = &r.texture(c.assets.file("textures/checker.png"));
+    skin.color = {0.95f, 0.85f, 0.7f, 1};
+    skin.specular = 0.35f;
+    r.drawMesh(toMeshData(shape), skin);
+    r.drawGround(-80, 170, 20);  // after the opaque mesh: fewer pixels to shade
+    if (c.overlays.springs) drawSprings(r, particles(), springs_, 1.0f);
+    drawParticleOverlays(r, sim_, c.overlays, 10.0f);
+  }
+
+ private:
+  double timelapse_;
+  sim::Mesh mesh_;
+  sim::SpringList springs_;
+  const sim::VectorField* field_ = nullptr;
+};
+
+}  // namespace
+
+DemoInfo reconstructionDemo() {
+  DemoInfo d;
+  d.name = "reconstruction";
+  d.title = "3D reconstruction of a sphere";
+  d.description = "A spring cube in a voxel field converging on a sphere swells into the sphere";
+  d.section = "5.3";
+  d.defaultSeconds = 10;
+  d.stillTimes = {0, 2, 9.9};
+  d.defaultOverlays = "";
+  d.params = {
+      real("radius", 50, 1, 95, "radius r of the sphere the field converges on"),
+      real("gain", 0.02, 1e-5, 10, "field amplitude k: force per unit distance from the sphere"),
+      real("ks", 0.002, 0, 100, "spring stiffness of every mesh edge"),
+      real("kd", 0.001, 0, 100, "spring damping"),
+      real("viscosity", 0.2, 0, 100, "viscosity k (force -k v)"),
+      real("mass", 1, 0.001, 1000, "mass of every particle"),
+      real("scale", 0.4, 0.05, 1.1, "scale of the 100-unit cube mesh (0.4: edge 40)"),
+      real("timelapse", 6, 0.1, 100, "simulated seconds shown per video second"),
+      integratorParam(sim::Integrator::RK4),
+      stepParam(0.1),
+  };
+  d.create = [](const Params& p, const Assets& a) {
+    return std::make_unique<ReconstructionDemo>(p, a);
+  };
+  return d;
+}
+
+}  // namespace opensim::demos
