@@ -1,5 +1,6 @@
 #include "render/mp4_writer.h"
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -23,6 +24,7 @@ struct Mp4Writer::Impl {
   bool closing = false, finished = false;
   std::exception_ptr encoderError;
   int framesAdded = 0;
+  double encodeSeconds = 0, blockedSeconds = 0;  // guarded by mutex
   std::thread worker;
 
   void encodeLoop() {
@@ -37,7 +39,11 @@ struct Mp4Writer::Impl {
       }
       queueChanged.notify_all();  // room for the producer
       try {
+        const auto start = std::chrono::steady_clock::now();
         encoder.encode(frame);
+        const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - start;
+        std::lock_guard lock(mutex);
+        encodeSeconds += spent.count();
       } catch (...) {
         std::lock_guard lock(mutex);
         encoderError = std::current_exception();
@@ -109,10 +115,13 @@ void Mp4Writer::addFrame(image::Image frame) {
   }
   {
     std::unique_lock lock(s.mutex);
+    const auto start = std::chrono::steady_clock::now();
     s.queueChanged.wait(lock, [&] {
       return s.encoderError ||
              s.queue.size() < static_cast<size_t>(std::max(1, s.options.queueFrames));
     });
+    s.blockedSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (s.encoderError) std::rethrow_exception(s.encoderError);
     s.queue.push_back(std::move(frame));
     ++s.framesAdded;
@@ -143,6 +152,14 @@ void Mp4Writer::finish() {
 
 int Mp4Writer::framesWritten() const {
   return impl_->framesAdded;
+}
+double Mp4Writer::encodeSeconds() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->encodeSeconds;
+}
+double Mp4Writer::blockedSeconds() const {
+  std::lock_guard lock(impl_->mutex);
+  return impl_->blockedSeconds;
 }
 std::string Mp4Writer::encoderName() const {
   return impl_->encoder.name();

@@ -46,6 +46,10 @@ class Mp4Writer {
   Mp4Writer& operator=(const Mp4Writer&) = delete;
 
   int framesWritten() const;  // frames added so far
+  // Wall time the encoder thread spent converting and encoding, and that addFrame spent
+  // waiting for room in the queue (high when encoding is the bottleneck).
+  double encodeSeconds() const;
+  double blockedSeconds() const;
   std::string encoderName() const;
   const std::filesystem::path& finalPath() const;
   std::filesystem::path partialPath() const;

@@ -10,6 +10,8 @@ namespace opensim::render::bench {
 class BareSprites {
  public:
   BareSprites();  // needs the current context
+  BareSprites(const BareSprites&) = delete;
+  BareSprites& operator=(const BareSprites&) = delete;
   ~BareSprites();
   void draw(const std::vector<Eigen::Vector3f>& centres, const Eigen::Matrix4f& viewProjection,
             const Eigen::Matrix4f& view, float size, const Eigen::Vector4f& colour,
