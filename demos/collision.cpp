@@ -132,7 +132,7 @@ DemoInfo collisionDemo() {
   d.section = "5.1.4";
   d.defaultSeconds = 24;
   d.stillTimes = {2, 6, 16};
-  d.defaultOverlays = "velocities";
+  d.defaultOverlays = "";
   d.params = {
       real("height", 130, 61, 1000, "start height of the particle, above the triangle"),
       real("g", 9, 0.1, 100, "gravity (downwards; the thesis uses 9)"),

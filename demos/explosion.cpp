@@ -114,7 +114,7 @@ DemoInfo explosionDemo() {
   d.description = "500 particles thrown from one point with random velocities, on a timeline";
   d.section = "5.2.3";
   d.defaultSeconds = 10;
-  d.stillTimes = {1.2, 2.5, 4.5};
+  d.stillTimes = {1.15, 2.2, 3.8};
   d.defaultOverlays = "";
   d.params = {
       integer("particles", 500, 1, 20000, "number of particles"),
