@@ -1,7 +1,7 @@
 # opensim::demos — the ten thesis demos, their registry, and the render job; and the
 # `opensim` program. Each demo is one file; registry.cpp lists them.
 # Until the layers below exist (they are built in parallel), there is nothing to build here.
-if(NOT TARGET opensim_render OR NOT TARGET opensim_io OR NOT TARGET opensim_sim)
+if(NOT TARGET opensim_render OR NOT TARGET opensim_io OR NOT TARGET opensim_sim OR NOT TARGET opensim_analysis)
   message(STATUS "demos: skipped until sim, io and render exist")
   return()
 endif()
@@ -14,7 +14,7 @@ list(REMOVE_ITEM demo_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(opensim_demos ${demo_sources})
 add_library(opensim::demos ALIAS opensim_demos)
 target_include_directories(opensim_demos PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(opensim_demos PUBLIC opensim::render opensim::io opensim::sim CLI11::CLI11
+target_link_libraries(opensim_demos PUBLIC opensim::render opensim::io opensim::analysis opensim::sim CLI11::CLI11
                       PRIVATE opensim_warnings)
 target_compile_definitions(opensim_demos PRIVATE
   OPENSIM_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets"

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "demos/accuracy_command.h"
 #include "demos/compare_command.h"
 #include "demos/demo.h"
 #include "demos/render_job.h"
@@ -124,6 +125,7 @@ int main(int argc, char** argv) {
   });
 
   od::addCompareCommand(app, [&](int code) { exitCode = code; });
+  od::addBenchCommand(app, [&](int code) { exitCode = code; });
 
   try {
     app.parse(argc, argv);

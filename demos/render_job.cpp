@@ -7,6 +7,7 @@
 #include <set>
 #include <unistd.h>
 
+#include "demos/frame_source.h"
 #include "demos/progress.h"
 #include "render/context.h"
 #include "render/interrupt.h"
@@ -24,27 +25,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-std::string stillName(const std::string& demo, int frame) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%s_%05d.png", demo.c_str(), frame);
-  return buf;
-}
-
-std::string formatTitleLine(const Demo& demo) {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "t = %6.2f s   %s", demo.time(), demo.solverLabel().c_str());
-  return buf;
-}
-
-void drawTitle(render::Renderer& r, const DemoInfo& info, const Demo& demo, int height) {
-  const float big = std::max(10.0f, float(height) / 24.0f),
-              small = std::max(8.0f, float(height) / 34.0f);
-  const int margin = std::max(4, height / 40);
-  const render::Color white(1, 1, 1, 0.95f), grey(0.8f, 0.85f, 0.9f, 0.85f);
-  r.drawText(margin, margin, info.title + "  (thesis " + info.section + ")", big, white);
-  r.drawText(margin, margin + int(big * 1.3f), formatTitleLine(demo), small, grey);
-}
-
 DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Renderer& renderer,
                      const Assets& assets, Progress& progress) {
   DemoResult result{info.name, 0, 0, {}, {}, {}};
@@ -52,10 +32,10 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
   auto demo = info.make(settingsFor(info, opt.settings), assets);
 
   const double seconds = opt.seconds.value_or(info.defaultSeconds);
-  const int frames = std::max(1, int(std::lround(seconds * opt.fps)));
+  const int frames = frameCount(seconds, opt.fps);
   std::set<int> stillFrames;
   for (double t : opt.stillTimes.value_or(info.stillTimes)) {
-    stillFrames.insert(std::clamp(int(std::lround(t * opt.fps)), 0, frames - 1));
+    stillFrames.insert(frameAt(t, opt.fps, frames));
   }
   const fs::path dir = opt.out / info.name;
   fs::create_directories(dir);
@@ -67,21 +47,19 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
   }
   const Overlays overlays = opt.overlays.value_or(Overlays::parse(info.defaultOverlays));
   DrawContext context{renderer, overlays, assets, opt.width, opt.height};
+  FrameSource source(info, std::move(demo), opt.fps);
   progress.start(info.name, frames);
   for (int frame = 0; frame < frames; ++frame) {
     if (render::interrupted()) {
       if (video) video->finish();  // keep a playable video of the frames done so far
       throw std::runtime_error("interrupted after " + std::to_string(frame) + " frames");
     }
-    demo->draw(context);
-    drawTitle(renderer, info, *demo, opt.height);
-    image::Image img = renderer.finishFrame();
+    image::Image img = source.render(frame, context);  // frame i shows t = i / fps
     if (opt.everyFrame || stillFrames.count(frame)) {
       result.stills.push_back(dir / stillName(info.name, frame));
       image::writePngAtomic(result.stills.back(), img);
     }
     if (video) video->addFrame(std::move(img));
-    demo->step(1.0 / opt.fps);  // frame i shows the state at t = i / fps
     result.frames = frame + 1;
     progress.update(result.frames);
   }
