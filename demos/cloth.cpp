@@ -29,8 +29,8 @@ class ClothDemo : public ParticleDemo {
     // ss.createFromMesh(mesh, SPRINGSYSTEM_USE_MESH_SIZE, 30, 2); mesh.assignToParticleSystem(ss)
     auto& ps = sim_.particles();
     sim::addParticlesFromMesh(ps, mesh_, p.real("mass"));
-    springs_ = sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"),
-                                    p.real("kd"));
+    springs_ =
+        sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"), p.real("kd"));
     sim_.forces().add<sim::SpringForce>(springs_);
     // Force::constant(*ps, gravity); Force::viscosity(*ps, 0.1)
     sim_.forces().add<sim::Weight>(Eigen::Vector3d(0, -p.real("g"), 0));

@@ -41,10 +41,10 @@ class FireballDemo : public ParticleDemo {
     // voxel.setSize(10,10,10); setVoxelSize(20,20,20); setOrigen(-100,-100,-100);
     // voxel.createCentricVectors(10)
     sim::VectorField grid({-100, -100, -100}, {20, 20, 20}, {10, 10, 10});
-    field_ = &sim_.forces()
-                  .add<sim::VoxelFieldForce>(sim::centrePointingField(std::move(grid),
-                                                                      p.real("force")))
-                  .field;
+    field_ =
+        &sim_.forces()
+             .add<sim::VoxelFieldForce>(sim::centrePointingField(std::move(grid), p.real("force")))
+             .field;
   }
 
   void draw(DrawContext& c) const override {

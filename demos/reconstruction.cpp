@@ -28,8 +28,8 @@ class ReconstructionDemo : public ParticleDemo {
     // the thesis's SPRINGSYSTEM_USE_MESH_SIZE: rest length = the edge's length in the mesh.
     auto& ps = sim_.particles();
     sim::addParticlesFromMesh(ps, mesh_, p.real("mass"));
-    springs_ = sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"),
-                                    p.real("kd"));
+    springs_ =
+        sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"), p.real("kd"));
     sim_.forces().add<sim::SpringForce>(springs_);
 
     // voxel.setOrigen(-100,-100,-100); setSize(100,100,100); setVoxelSize(2,2,2); every

@@ -31,8 +31,8 @@ class WaterDemo : public ParticleDemo {
     // ss.createFromMesh(mesh, SPRINGSYSTEM_USE_MESH_SIZE, 10, 0); mesh.assignToParticleSystem(ss)
     auto& ps = sim_.particles();
     sim::addParticlesFromMesh(ps, mesh_, p.real("mass"));
-    springs_ = sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"),
-                                    p.real("kd"));
+    springs_ =
+        sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"), p.real("kd"));
     sim_.forces().add<sim::SpringForce>(springs_);
 
     // Block every particle of the border.

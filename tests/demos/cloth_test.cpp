@@ -20,9 +20,13 @@ std::unique_ptr<Demo> makeCloth(const std::vector<std::string>& settings = {}) {
   return findDemo("cloth").make(settings, Assets::locate());
 }
 
-const sim::Simulation& simOf(const Demo& d) { return static_cast<const ParticleDemo&>(d).simulation(); }
+const sim::Simulation& simOf(const Demo& d) {
+  return static_cast<const ParticleDemo&>(d).simulation();
+}
 
-double energy(const Demo& d) { return simOf(d).kineticEnergy() + simOf(d).potentialEnergy(); }
+double energy(const Demo& d) {
+  return simOf(d).kineticEnergy() + simOf(d).potentialEnergy();
+}
 
 // Largest (|l| - r) / r over the grid's springs: rows, columns and the (r,c)-(r+1,c+1)
 // diagonals (the mesh's edges, assets/README.md).

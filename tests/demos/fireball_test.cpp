@@ -69,8 +69,8 @@ TEST(FireballDemo, MassSetsTheTimeScaleAsSqrtM) {
   // exactly (x += 2h * v/2, v/2 += 2h F / 4m: factors of 2 are exact in binary).
   auto light = makeFireball({"speed=0", "mass=1", assign("dt", 1.0 / 120)});  // 4 steps a frame
   auto heavy = makeFireball({"speed=0", "mass=4", assign("dt", 1.0 / 60)});   // 2 steps a frame
-  for (int f = 0; f < 60; ++f) light->step(kFrame);   // 2 s
-  for (int f = 0; f < 120; ++f) heavy->step(kFrame);  // 4 s
+  for (int f = 0; f < 60; ++f) light->step(kFrame);                           // 2 s
+  for (int f = 0; f < 120; ++f) heavy->step(kFrame);                          // 4 s
   const auto& xl = light->particles().positions();
   const auto& xh = heavy->particles().positions();
   EXPECT_LT((xl - xh).cwiseAbs().maxCoeff(), 1e-9);

@@ -18,9 +18,13 @@ std::unique_ptr<Demo> makeWater(const std::vector<std::string>& settings = {}) {
   return findDemo("water").make(settings, Assets::locate());
 }
 
-const sim::Simulation& simOf(const Demo& d) { return static_cast<const ParticleDemo&>(d).simulation(); }
+const sim::Simulation& simOf(const Demo& d) {
+  return static_cast<const ParticleDemo&>(d).simulation();
+}
 
-double energy(const Demo& d) { return simOf(d).kineticEnergy() + simOf(d).potentialEnergy(); }
+double energy(const Demo& d) {
+  return simOf(d).kineticEnergy() + simOf(d).potentialEnergy();
+}
 
 std::string assign(const char* key, double value) {
   char buf[64];
@@ -28,7 +32,9 @@ std::string assign(const char* key, double value) {
   return buf;
 }
 
-bool onBorder(int i) { return i < 16 || i >= 240 || i % 16 == 0 || i % 16 == 15; }
+bool onBorder(int i) {
+  return i < 16 || i >= 240 || i % 16 == 0 || i % 16 == 15;
+}
 
 // |E(t) - E(0)| at the end of `frames` frames with solver step dt.
 double energyDrift(double dt, int frames) {
@@ -55,7 +61,9 @@ TEST(WaterDemo, BorderStaysFixedAndParticle135StartsPulled) {
     for (int i = 0; i < 256; ++i) {
       ASSERT_EQ(ps.isBlocked(i), onBorder(i)) << "particle " << i;
       // A blocked particle is never moved by any integrator: exactly where it started.
-      if (onBorder(i)) ASSERT_EQ(ps.position(i), Eigen::Vector3d(start.col(i))) << i;
+      if (onBorder(i)) {
+        ASSERT_EQ(ps.position(i), Eigen::Vector3d(start.col(i))) << i;
+      }
     }
   }
   // The inner particles did move: the waves reached the rest of the surface.
@@ -109,10 +117,9 @@ TEST(WaterDemo, StiffnessSetsTheTimeScale) {
   const Eigen::Matrix3Xd& xs = slow->particles().positions();
   const Eigen::Matrix3Xd& xf = fast->particles().positions();
   EXPECT_LT((xs - xf).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LT((2 * slow->particles().velocities() - fast->particles().velocities())
-                .cwiseAbs()
-                .maxCoeff(),
-            1e-8);
+  EXPECT_LT(
+      (2 * slow->particles().velocities() - fast->particles().velocities()).cwiseAbs().maxCoeff(),
+      1e-8);
 
   // And the stiffness does change the motion: at equal times the two differ.
   auto same = makeWater({"ks=10", assign("dt", 1.0 / 120)});
