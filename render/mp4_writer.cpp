@@ -7,6 +7,7 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "render/ffmpeg_util.h"
 
@@ -21,6 +22,7 @@ struct Mp4Writer::Impl {
   std::mutex mutex;
   std::condition_variable queueChanged;
   std::deque<image::Image> queue;
+  std::vector<image::Image> spare;  // encoded frames, handed back by recycledFrame()
   bool closing = false, finished = false;
   std::exception_ptr encoderError;
   int framesAdded = 0;
@@ -44,6 +46,7 @@ struct Mp4Writer::Impl {
         const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - start;
         std::lock_guard lock(mutex);
         encodeSeconds += spent.count();
+        if (spare.size() < 4) spare.push_back(std::move(frame));
       } catch (...) {
         std::lock_guard lock(mutex);
         encoderError = std::current_exception();
@@ -127,6 +130,15 @@ void Mp4Writer::addFrame(image::Image frame) {
     ++s.framesAdded;
   }
   s.queueChanged.notify_all();
+}
+
+image::Image Mp4Writer::recycledFrame() {
+  Impl& s = *impl_;
+  std::lock_guard lock(s.mutex);
+  if (s.spare.empty()) return {};
+  image::Image frame = std::move(s.spare.back());
+  s.spare.pop_back();
+  return frame;
 }
 
 void Mp4Writer::finish() {

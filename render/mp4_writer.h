@@ -36,6 +36,12 @@ class Mp4Writer {
   // Queues a frame (top-down RGBA8 of the writer's size); blocks while the queue is full.
   // Rethrows an error the encoder thread met.
   void addFrame(image::Image frame);
+  // A frame the encoder is done with (pixels stale), to fill and add again; an empty image
+  // when none is free yet. Saves a large allocation per frame:
+  //   image::Image frame = writer.recycledFrame();
+  //   renderer.finishFrame(frame);
+  //   writer.addFrame(std::move(frame));
+  image::Image recycledFrame();
   // Encodes what is queued, flushes, writes the index (moov first), renames the partial
   // file to finalPath. Throws if no frame was added (and then leaves nothing behind).
   void finish();

@@ -169,6 +169,12 @@ void Renderer::Impl::paintBackground(const Background& colours) {
 }
 
 image::Image Renderer::finishFrame() {
+  image::Image frame;
+  finishFrame(frame);
+  return frame;
+}
+
+void Renderer::finishFrame(image::Image& frame) {
   Impl& s = *impl_;
   s.requireFrame("finishFrame");
   s.inFrame = false;
@@ -179,7 +185,9 @@ image::Image Renderer::finishFrame() {
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.context.resolveFramebuffer());
-  image::Image frame(w, h);
+  frame.width = w;
+  frame.height = h;
+  frame.rgba.resize(static_cast<size_t>(w) * h * 4);  // no new memory if it already fits
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, frame.rgba.data());
   const GLenum error = glGetError();
@@ -187,7 +195,6 @@ image::Image Renderer::finishFrame() {
     throw RenderError("OpenGL reported error " + std::to_string(error) + " during the frame");
   }
   image::flipRows(frame);  // GL's rows are bottom-up
-  return frame;
 }
 
 void Renderer::Impl::applyBlend(Blend blend) {

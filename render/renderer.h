@@ -92,6 +92,9 @@ class Renderer {
 
   // Resolves MSAA and reads the frame back: top-down RGBA8, alpha 255.
   image::Image finishFrame();
+  // The same into `frame`, reusing its memory when it already has the size: at 720p that
+  // spares allocating and clearing 3.7 MB a frame. Feed it Mp4Writer::recycledFrame().
+  void finishFrame(image::Image& frame);
 
   // Test hook: the view-projection matrix of the current frame.
   Eigen::Matrix4f viewProjection() const;

@@ -97,6 +97,7 @@ void Renderer::drawPoints(std::span<const Vec3f> centres, float pixelSize, const
   s.sprite->set("sizeInPixels", 1);
   s.sprite->set("viewport", s.viewport());
   s.sprite->set("disk", 1);
+  s.sprite->set("discardBelow", s.context.samples() > 1 ? 0.0f : 0.5f);
   // Round points with soft rims that still write depth: alpha becomes MSAA sample coverage,
   // so no sorting is needed.
   s.applyBlend(Blend::Opaque);

@@ -77,13 +77,14 @@ void draw(benchmark::State& state, const std::string& name, int bareCount) {
   const Eigen::Matrix4f vp = r.viewProjection(), view = benchCamera().view();
   r.finishFrame();
   int frame = 0;
-  double bareSeconds = 0;
+  double bareSeconds = 0, cpuSeconds = 0;  // CPU of the framework's frames only
   {
-    CpuMeter cpu(state);
     for (auto _ : state) {
       const auto start = Clock::now();
+      const double cpuStart = processCpuSeconds();
       w.drawFrame(r, frame);
       glFinishNow();
+      cpuSeconds += processCpuSeconds() - cpuStart;
       state.SetIterationTime(secondsSince(start));
       if (bareCount > 0) {
         const auto bareStart = Clock::now();
@@ -97,17 +98,20 @@ void draw(benchmark::State& state, const std::string& name, int bareCount) {
     }
   }
   r.finishFrame();
+  state.counters["cpu_ms"] = 1e3 * cpuSeconds / frame;
   if (bareCount > 0) state.counters["bare_ms"] = 1e3 * bareSeconds / frame;
 }
 
 void drawReadback(benchmark::State& state, const std::string& name) {
   Workload& w = *setup->workloads.at(name);
   int frame = 0;
+  image::Image pixels;  // reused, as a program writing PNGs would
   CpuMeter cpu(state);
   for (auto _ : state) {
     const auto start = Clock::now();
     w.drawFrame(setup->renderer, frame++);
-    benchmark::DoNotOptimize(setup->renderer.finishFrame());
+    setup->renderer.finishFrame(pixels);
+    benchmark::DoNotOptimize(pixels.rgba.data());
     state.SetIterationTime(secondsSince(start));
   }
 }
@@ -134,7 +138,9 @@ void encodeRun(benchmark::State& state, const std::string& name, bool drawEach) 
       const auto start = Clock::now();
       if (drawEach) {
         w.drawFrame(setup->renderer, static_cast<int>(i));
-        writer.addFrame(setup->renderer.finishFrame());
+        image::Image frame = writer.recycledFrame();
+        setup->renderer.finishFrame(frame);
+        writer.addFrame(std::move(frame));
       } else {
         writer.addFrame(frames[static_cast<size_t>(i) % frames.size()]);
       }

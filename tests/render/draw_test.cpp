@@ -212,6 +212,22 @@ TEST_F(DrawTest, SpheresPointsLinesAndTextCoverWhereTheyAre) {
   EXPECT_GT(textPixels, 6) << "the letters drew";
 }
 
+TEST(PointsTest, PointsAreRoundWithAndWithoutMsaa) {
+  for (int samples : {1, 4}) {
+    OffscreenContext context({kSize, kSize, samples});
+    Renderer renderer(context, OPENSIM_SHADER_DIR);
+    renderer.beginFrame(frontCamera(), blackBackground());
+    const Vec3f centre(0, 0, 0);  // lands on pixel corner (32, 32)
+    renderer.drawPoints(std::span(&centre, 1), 12, {1, 1, 1, 1});
+    const image::Image img = renderer.finishFrame();
+    // Radius 6 px: a pixel 2.5 px from the centre is inside; the bounding square's corner
+    // pixel (centre 5.5 px off in x and y, 7.8 px away) is outside the disk.
+    EXPECT_EQ(img.pixel(34, 34)[0], 255) << samples << " samples";
+    EXPECT_EQ(img.pixel(37, 37)[0], 0) << samples << " samples";
+    EXPECT_EQ(img.pixel(26, 26)[0], 0) << samples << " samples";
+  }
+}
+
 TEST(DeterminismTest, SameStateTwiceGivesIdenticalBytes) {
   OffscreenContext context({160, 90, 4});
   Renderer renderer(context, OPENSIM_SHADER_DIR);

@@ -39,7 +39,9 @@ int main(int argc, char** argv) {
       renderer.beginFrame(Camera::orbit({0, 0, 0}, 20, 40 * t, 10));
       const Vec3f centre(0, 0, 0);
       renderer.drawSpheres(std::span(&centre, 1), 4, {0.8f, 0.4f, 0.2f, 1});
-      writer.addFrame(renderer.finishFrame());
+      opensim::image::Image pixels = writer.recycledFrame();
+      renderer.finishFrame(pixels);
+      writer.addFrame(std::move(pixels));
       if (writer.framesWritten() == readyAfter && !waitFirst) {
         std::printf("ready\n");
         std::fflush(stdout);

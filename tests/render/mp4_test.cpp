@@ -32,10 +32,19 @@ class Mp4Test : public ::testing::Test {
     testing::ShowcaseScene scene(renderer);
     Mp4Writer writer(file, kWidth, kHeight, options);
     std::vector<image::Image> rendered;
+    int reused = 0;
     for (int i = 0; i < frames; ++i) {
       scene.draw(frameTime(i, options.fps));
-      rendered.push_back(renderer.finishFrame());
-      writer.addFrame(rendered.back());
+      // The program's loop: fill a buffer the encoder is done with (its old pixels must
+      // never leak into the video: the decode-back comparison would catch them).
+      image::Image frame = writer.recycledFrame();
+      reused += frame.empty() ? 0 : 1;
+      renderer.finishFrame(frame);
+      rendered.push_back(frame);
+      writer.addFrame(std::move(frame));
+    }
+    if (frames > 10) {
+      EXPECT_GT(reused, 0) << "encoded frames come back for reuse";
     }
     EXPECT_TRUE(fs::exists(writer.partialPath()));
     EXPECT_FALSE(fs::exists(file)) << "nothing under the final name before finish()";
