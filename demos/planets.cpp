@@ -93,7 +93,7 @@ class PlanetsDemo : public ParticleDemo {
     r.drawPoints({stars_.data(), 600}, 1.5f, {0.7f, 0.75f, 0.9f, 0.6f});
     r.drawPoints({stars_.data() + 600, 300}, 2.5f, {0.9f, 0.92f, 1.0f, 0.9f});
 
-    if (bound_) drawPredictedOrbit(r);
+    if (bound_ && ecc_ < 0.999 && normal_.norm() > 0.5) drawPredictedOrbit(r);  // not radial
     drawTrail(r);
     render::Material sunLook;
     sunLook.texture = &r.texture(c.assets.file("textures/sun.png"));

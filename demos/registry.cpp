@@ -23,8 +23,11 @@ const std::vector<DemoInfo>& registry() {
       chargesDemo(),
       planetsDemo(),
       ropeDemo(),
+      collisionDemo(),
       waterDemo(),
       fireballDemo(),
+      explosionDemo(),
+      fireworksDemo(),
       clothDemo(),
       reconstructionDemo(),
   };

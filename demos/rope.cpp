@@ -61,12 +61,11 @@ render::MeshData tube(const std::vector<render::Vec3f>& path, float radius, int 
 
 class RopeDemo : public ParticleDemo {
  public:
-  RopeDemo(const Params& p) : ParticleDemo(p) {
+  RopeDemo(const Params& p) : ParticleDemo(p), spacing_(p.real("spacing")) {
     auto& ps = sim_.particles();
     const int n = p.integer("particles");
-    const double spacing = p.real("spacing");
     // ss.setNumParticles(20); particle i at (0, 100, i*10).
-    for (int i = 0; i < n; ++i) ps.add({0, 100, spacing * i}, {0, 0, 0}, p.real("mass"));
+    for (int i = 0; i < n; ++i) ps.add({0, 100, spacing_ * i}, {0, 0, 0}, p.real("mass"));
     // ss.setNumSprings(19); spring i joins particles i and i+1, setConstants(10, 20, 2):
     // rest length 10, ks 20, kd 2.
     sim::SpringList springs;
@@ -86,7 +85,7 @@ class RopeDemo : public ParticleDemo {
     auto& r = c.renderer;
     const auto& ps = particles();
     const render::Vec3f top = ps.position(0).cast<float>();
-    const float reach = float(std::max(hangingLength_, (ps.size() - 1) * 10.0));
+    const float reach = float(std::max(hangingLength_, (ps.size() - 1) * spacing_));
     // Side view of the swing (the yz plane), turning slowly with simulated time.
     const float azimuth = 55 + 12 * std::sin(0.15f * float(time()));
     const render::Vec3f target = top + render::Vec3f(0, -0.42f * reach, 0);
@@ -114,6 +113,7 @@ class RopeDemo : public ParticleDemo {
   }
 
  private:
+  double spacing_;
   const sim::SpringList* springs_ = nullptr;
   double hangingLength_ = 0;
 };
@@ -133,7 +133,7 @@ DemoInfo ropeDemo() {
       integer("particles", 20, 2, 200, "number of particles (springs = particles - 1)"),
       real("spacing", 10, 0.1, 100, "start distance between neighbours (the rope is horizontal)"),
       real("rest", 10, 0, 100, "rest length of each spring (setConstants' first value)"),
-      real("ks", 20, 0, 1e4, "spring stiffness"),
+      real("ks", 20, 0.01, 1e4, "spring stiffness"),
       real("kd", 2, 0, 1e3, "spring damping (along the spring only)"),
       real("mass", 1, 1e-3, 1e3, "mass of every particle"),
       real("g", 9, 0, 100, "gravity (downwards; the thesis uses 9)"),
