@@ -13,44 +13,16 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <array>
 #include <functional>
-#include <limits>
-#include <string_view>
 
 #include "sim/force.h"
+#include "sim/ode_core.h"
 #include "sim/particle_system.h"
 
 namespace opensim::sim {
 
-struct Tolerances {
-  double rtol = 1e-6;
-  double atol = 1e-6;
-  double initialStep = 0.0;  // first trial step; 0 picks one (Hairer et al., II.4)
-  double maxStep = std::numeric_limits<double>::infinity();
-  long long maxSteps = 10'000'000;  // per advance(); more throws std::runtime_error
-  // Throws std::invalid_argument naming `where` and the field unless rtol, atol >= 0 (not
-  // both 0), initialStep >= 0, maxStep > 0 and maxSteps > 0.
-  void validate(std::string_view where) const;
-};
-
-// What a solver did, summed over its calls (Solver::stats(), OdeSolver::stats()).
-struct SolverStats {
-  long long accepted = 0;          // steps kept (every step of a fixed-step method)
-  long long rejected = 0;          // adaptive steps over the tolerance, redone smaller
-  long long evaluations = 0;       // evaluations of the whole force set (or of f)
-  long long jacobians = 0;         // Jacobian assemblies (implicit Euler)
-  long long linearIterations = 0;  // conjugate-gradient iterations (implicit Euler)
-  SolverStats& operator+=(const SolverStats& o);
-};
-
 // dydt = f(t, y), written into dydt (sized like y by the caller): no allocation per call.
 using OdeRhs = std::function<void(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt)>;
-
-// A particle system's (x, v), or its derivative (v, a), as the stages see it.
-struct PhaseState {
-  Eigen::Matrix3Xd x, v;
-};
 
 class DormandPrince {
  public:
@@ -74,11 +46,12 @@ class DormandPrince {
 
  private:
   void noteSize(Eigen::Index size);
+  void load(const ParticleSystem& system);
+  void store(ParticleSystem& system) const;
 
-  std::array<PhaseState, 7> phaseK_;
-  PhaseState phaseY_, phaseNew_, phaseErr_;
-  std::array<Eigen::VectorXd, 7> odeK_;
-  Eigen::VectorXd odeNew_, odeErr_;
+  DormandPrinceCore<Eigen::Matrix3Xd> particles_;  // state: x then v, 2n columns
+  DormandPrinceCore<Eigen::VectorXd> ode_;
+  Eigen::Matrix3Xd state_, x_, v_, a_;
   double nextStep_ = 0.0;
   Eigen::Index size_ = -1;
 };

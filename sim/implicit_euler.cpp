@@ -1,6 +1,8 @@
 #include "sim/implicit_euler.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -41,10 +43,11 @@ void ImplicitEuler::finiteDifferences(const Force& force, const ParticleSystem& 
   f0_.setZero(3, n);
   force.accumulate(system, x, v, t, f0_);
   const double root = std::sqrt(std::numeric_limits<double>::epsilon());
+  Eigen::MatrixXd columns(3 * n, 3);  // dF/d(coordinate a of particle j), a = 0..2
   for (int moveVelocity = 0; moveVelocity < 2; ++moveVelocity) {
     perturbed_ = moveVelocity ? v : x;
     for (Eigen::Index j = 0; j < n; ++j) {
-      if (free_[j] < 0) continue;
+      if (free_[size_t(j)] < 0) continue;
       for (int a = 0; a < 3; ++a) {
         const double original = perturbed_(a, j);
         const double d = root * std::max(1.0, std::abs(original));
@@ -55,15 +58,15 @@ void ImplicitEuler::finiteDifferences(const Force& force, const ParticleSystem& 
         else
           force.accumulate(system, perturbed_, v, t, fd_);
         perturbed_(a, j) = original;
-        const int column = int(3 * j + a);
-        for (Eigen::Index r = 0; r < 3 * n; ++r) {
-          const double value = (fd_.data()[r] - f0_.data()[r]) / d;
-          if (value == 0.0) continue;
-          if (moveVelocity)
-            jacobian_.addVelocityEntry(int(r), column, value);
-          else
-            jacobian_.addPositionEntry(int(r), column, value);
-        }
+        columns.col(a) = (fd_.reshaped() - f0_.reshaped()) / d;
+      }
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::Matrix3d block = columns.block<3, 3>(3 * i, 0);
+        if (block.isZero(0.0)) continue;
+        if (moveVelocity)
+          jacobian_.addVelocity(int(i), int(j), block);
+        else
+          jacobian_.addPosition(int(i), int(j), block);
       }
     }
   }
@@ -86,6 +89,7 @@ void ImplicitEuler::step(ParticleSystem& system, const ForceSet& forces, double 
     if (n > options.finiteDifferenceLimit)
       throw std::invalid_argument(refusal(force, n, options.finiteDifferenceLimit));
     finiteDifferences(force, system, t);
+    stats.evaluations += 1 + 6 * unknowns;  // as many evaluations of that force
   }
   ++stats.jacobians;
   forces.evaluate(system, system.positions(), system.velocities(), t, f0_);
@@ -100,42 +104,107 @@ void ImplicitEuler::step(ParticleSystem& system, const ForceSet& forces, double 
   ++stats.accepted;
 }
 
+// Calls visit(bi, bj, scale, block) for every 3x3 block of A = M - h dF/dv - h^2 dF/dx
+// between free particles (bi, bj: their unknown blocks), always in the same order: the
+// masses, then the Jacobian's blocks and pairs as the forces added them.
+template <class Visit>
+void ImplicitEuler::forEachBlock(const ParticleSystem& system, double h, Visit&& visit) const {
+  static const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
+  for (size_t i = 0; i < free_.size(); ++i)
+    if (free_[i] >= 0) visit(free_[i], free_[i], system.mass(int(i)), identity);
+  const auto blocks = [&](const std::vector<JacobianBlock>& list, double scale) {
+    for (const JacobianBlock& e : list) {
+      const int fi = free_[size_t(e.i)], fj = free_[size_t(e.j)];
+      if (fi >= 0 && fj >= 0) visit(fi, fj, scale, e.value);
+    }
+  };
+  const auto pairs = [&](const std::vector<JacobianBlock>& list, double scale) {
+    for (const JacobianBlock& e : list) {
+      const int fi = free_[size_t(e.i)], fj = free_[size_t(e.j)];
+      if (fj >= 0) visit(fj, fj, scale, e.value);
+      if (fi >= 0) visit(fi, fi, scale, e.value);
+      if (fi >= 0 && fj >= 0) {
+        visit(fi, fj, -scale, e.value);
+        visit(fj, fi, -scale, e.value);
+      }
+    }
+  };
+  blocks(jacobian_.position(), -h * h);
+  blocks(jacobian_.velocity(), -h);
+  pairs(jacobian_.positionPairs(), -h * h);
+  pairs(jacobian_.velocityPairs(), -h);
+}
+
+// A_ for the step. The sparsity pattern is kept while the blocks arrive in the same places
+// in the same order (the same springs, step after step): their values are then summed into
+// their slots directly, skipping the triplet sort of setFromTriplets.
+void ImplicitEuler::assemble(const ParticleSystem& system, int unknowns, double h) {
+  const Eigen::Index size = 3 * Eigen::Index(unknowns);
+  // The pattern's signature: every visited (bi, bj) in order.
+  signature_.clear();
+  forEachBlock(system, h, [&](int bi, int bj, double, const Eigen::Matrix3d&) {
+    signature_.push_back(std::int64_t(bj) * unknowns + bi);
+  });
+  if (A_.rows() != size || signature_ != keys_) {
+    triplets_.clear();
+    forEachBlock(system, h, [&](int bi, int bj, double scale, const Eigen::Matrix3d& m) {
+      for (int a = 0; a < 3; ++a)
+        for (int r = 0; r < 3; ++r) triplets_.emplace_back(3 * bi + r, 3 * bj + a, scale * m(r, a));
+    });
+    A_.resize(size, size);
+    A_.setFromTriplets(triplets_.begin(), triplets_.end());
+    A_.makeCompressed();
+    keys_ = signature_;
+    slots_.clear();
+    const int* outer = A_.outerIndexPtr();
+    const int* inner = A_.innerIndexPtr();
+    forEachBlock(system, h, [&](int bi, int bj, double, const Eigen::Matrix3d&) {
+      for (int a = 0; a < 3; ++a) {
+        const int c = 3 * bj + a;
+        slots_.push_back(
+            int(std::lower_bound(inner + outer[c], inner + outer[c + 1], 3 * bi) - inner));
+      }
+    });
+    return;
+  }
+  double* values = A_.valuePtr();
+  std::fill(values, values + A_.nonZeros(), 0.0);
+  size_t slot = 0;
+  forEachBlock(system, h, [&](int, int, double scale, const Eigen::Matrix3d& m) {
+    for (int a = 0; a < 3; ++a) {
+      double* column = values + slots_[slot++];  // rows 3 bi .. 3 bi + 2 are adjacent
+      for (int r = 0; r < 3; ++r) column[r] += scale * m(r, a);
+    }
+  });
+}
+
 // Assembles (M - h dF/dv - h^2 dF/dx) dv = h (f0 + h dF/dx v0) over the free particles and
 // solves it into dv_.
 void ImplicitEuler::solve(const ParticleSystem& system, int unknowns, double h,
                           SolverStats& stats) {
   const double t = system.time();
-  const Eigen::VectorXd& masses = system.masses();
   const Eigen::Index size = 3 * Eigen::Index(unknowns);
-  // Row or column of the filtered system for coordinate r of the 3n ones, -1 if blocked.
-  const auto row = [&](int r) {
-    const int block = free_[size_t(r / 3)];
-    return block < 0 ? -1 : 3 * block + r % 3;
-  };
   b_.resize(size);
   guess_.resize(size);
-  entries_.clear();
   const Eigen::Matrix3Xd& v0 = system.velocities();
   for (size_t i = 0; i < free_.size(); ++i) {
-    if (free_[i] < 0) continue;
-    const Eigen::Index r = 3 * free_[i];
-    b_.segment<3>(r) = h * f0_.col(Eigen::Index(i));
-    guess_.segment<3>(r) = (h / masses[Eigen::Index(i)]) * f0_.col(Eigen::Index(i));
-    for (int a = 0; a < 3; ++a)
-      entries_.emplace_back(int(r) + a, int(r) + a, masses[Eigen::Index(i)]);
+    const int fi = free_[i];
+    if (fi < 0) continue;
+    b_.segment<3>(3 * fi) = h * f0_.col(Eigen::Index(i));
+    guess_.segment<3>(3 * fi) = (h / system.mass(int(i))) * f0_.col(Eigen::Index(i));
   }
-  for (const auto& e : jacobian_.position()) {
-    const int r = row(e.row()), c = row(e.col());
-    if (r < 0 || c < 0) continue;
-    b_[r] += h * h * e.value() * v0.data()[e.col()];
-    entries_.emplace_back(r, c, -h * h * e.value());
+  // + h^2 dF/dx v0 (a blocked particle's v0 is 0, so its columns add nothing)
+  const double h2 = h * h;
+  for (const JacobianBlock& e : jacobian_.position()) {
+    const int fi = free_[size_t(e.i)];
+    if (fi >= 0) b_.segment<3>(3 * fi) += h2 * (e.value * v0.col(e.j));
   }
-  for (const auto& e : jacobian_.velocity()) {
-    const int r = row(e.row()), c = row(e.col());
-    if (r >= 0 && c >= 0) entries_.emplace_back(r, c, -h * e.value());
+  for (const JacobianBlock& e : jacobian_.positionPairs()) {
+    const Eigen::Vector3d d = h2 * (e.value * (v0.col(e.j) - v0.col(e.i)));
+    if (const int fj = free_[size_t(e.j)]; fj >= 0) b_.segment<3>(3 * fj) += d;
+    if (const int fi = free_[size_t(e.i)]; fi >= 0) b_.segment<3>(3 * fi) -= d;
   }
-  A_.resize(size, size);
-  A_.setFromTriplets(entries_.begin(), entries_.end());
+  assemble(system, unknowns, h);
 
   cg_.setTolerance(options.relativeResidual);
   if (options.maxIterations > 0) cg_.setMaxIterations(options.maxIterations);

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,11 +52,17 @@ class ImplicitEuler {
  private:
   void finiteDifferences(const Force& force, const ParticleSystem& system, double t);
   void solve(const ParticleSystem& system, int unknowns, double h, SolverStats& stats);
+  template <class Visit>
+  void forEachBlock(const ParticleSystem& system, double h, Visit&& visit) const;
+  void assemble(const ParticleSystem& system, int unknowns, double h);
 
   ForceJacobian jacobian_;
   std::vector<int> free_;  // particle -> unknown block, -1 if blocked
-  std::vector<Eigen::Triplet<double>> entries_;
+  std::vector<Eigen::Triplet<double>> triplets_;
   Eigen::SparseMatrix<double> A_;
+  std::vector<std::int64_t> keys_;       // (column, row) of each block when A_'s pattern was made
+  std::vector<std::int64_t> signature_;  // the same for this step
+  std::vector<int> slots_;               // where each block's columns start in A_'s values
   Eigen::VectorXd b_, guess_, dv_;
   Eigen::Matrix3Xd f0_, fd_, perturbed_;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;

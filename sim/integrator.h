@@ -165,7 +165,7 @@ class OdeSolver {
 
  private:
   Integrator method_;
-  Eigen::VectorXd k1_, k2_, k3_, k4_, tmp_;
+  ExplicitCore<Eigen::VectorXd> explicit_;
   DormandPrince dopri_;
   Tolerances tolerances_;
   SolverStats stats_;

@@ -22,52 +22,22 @@ void OdeSolver::setTolerances(const Tolerances& tolerances) {
 
 void OdeSolver::step(const OdeRhs& f, double t, Eigen::VectorXd& y, double h) {
   checkStep(h, "OdeSolver::step");
-  const Eigen::Index n = y.size();
-  // Same-size resizes are no-ops: nothing is allocated once the size is stable.
-  k1_.resize(n);
-  k2_.resize(n);
   switch (method_) {
     case Integrator::Euler:
-      f(t, y, k1_);
-      y += h * k1_;
-      stats_.evaluations += 1;
-      break;
-    case Integrator::Heun:  // y+ = y + h (k1 + k2) / 2, k2 at (t + h, y + h k1)
-      f(t, y, k1_);
-      tmp_ = y + h * k1_;
-      f(t + h, tmp_, k2_);
-      y += (0.5 * h) * (k1_ + k2_);
-      stats_.evaluations += 2;
-      break;
-    case Integrator::Midpoint:  // y+ = y + h k2, k2 at (t + h/2, y + h k1 / 2)
-      f(t, y, k1_);
-      tmp_ = y + (0.5 * h) * k1_;
-      f(t + 0.5 * h, tmp_, k2_);
-      y += h * k2_;
-      stats_.evaluations += 2;
-      break;
+      return explicit_.euler(f, t, y, h, stats_);
+    case Integrator::Heun:
+      return explicit_.heun(f, t, y, h, stats_);
+    case Integrator::Midpoint:
+      return explicit_.midpoint(f, t, y, h, stats_);
     case Integrator::RK4:
-      k3_.resize(n);
-      k4_.resize(n);
-      f(t, y, k1_);
-      tmp_ = y + (0.5 * h) * k1_;
-      f(t + 0.5 * h, tmp_, k2_);
-      tmp_ = y + (0.5 * h) * k2_;
-      f(t + 0.5 * h, tmp_, k3_);
-      tmp_ = y + h * k3_;
-      f(t + h, tmp_, k4_);
-      y += (h / 6.0) * (k1_ + 2.0 * (k2_ + k3_) + k4_);
-      stats_.evaluations += 4;
-      break;
+      return explicit_.rk4(f, t, y, h, stats_);
     case Integrator::Dopri5:
-      dopri_.step(f, t, y, h, stats_);
-      return;  // counted its own step
+      return dopri_.step(f, t, y, h, stats_);
     case Integrator::SymplecticEuler:
     case Integrator::VelocityVerlet:
     case Integrator::ImplicitEuler:
       break;  // refused by the constructor
   }
-  ++stats_.accepted;
 }
 
 void OdeSolver::advance(const OdeRhs& f, double t, Eigen::VectorXd& y, double duration) {

@@ -1,0 +1,258 @@
+// Header-only cores of the explicit methods on y' = f(t, y) over any Eigen dense state (an
+// Eigen::VectorXd, a fixed-size Eigen::Vector4d, a Matrix3Xd of particles' (x, v)...) and
+// any callable f(t, y, dydt) writing into dydt: each stage is one fused expression, nothing
+// is allocated once the buffers are sized, and a lambda is called without indirection.
+// OdeSolver, Solver and DormandPrince are built on them; a fixed-size problem can use them
+// directly (bench/accuracy does, against Boost.Odeint's fixed-size states).
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace opensim::sim {
+
+struct Tolerances {
+  double rtol = 1e-6;
+  double atol = 1e-6;
+  double initialStep = 0.0;  // first trial step; 0 picks one (Hairer et al., II.4)
+  double maxStep = std::numeric_limits<double>::infinity();
+  long long maxSteps = 10'000'000;  // per advance(); more throws std::runtime_error
+  // Throws std::invalid_argument naming `where` and the field unless rtol, atol >= 0 (not
+  // both 0), initialStep >= 0, maxStep > 0 and maxSteps > 0.
+  void validate(std::string_view where) const;
+};
+
+// What a solver did, summed over its calls (Solver::stats(), OdeSolver::stats()).
+struct SolverStats {
+  long long accepted = 0;          // steps kept (every step of a fixed-step method)
+  long long rejected = 0;          // adaptive steps over the tolerance, redone smaller
+  long long evaluations = 0;       // evaluations of the whole force set (or of f), and of
+                                   // each force implicit Euler differentiates numerically
+  long long jacobians = 0;         // Jacobian assemblies (implicit Euler)
+  long long linearIterations = 0;  // conjugate-gradient iterations (implicit Euler)
+  SolverStats& operator+=(const SolverStats& o);
+};
+
+// Euler, Heun, midpoint and RK4 steps, y in place (thesis 3.3, SPEC 2.2).
+template <class State>
+class ExplicitCore {
+ public:
+  template <class Rhs>
+  void euler(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
+    k1_.resizeLike(y);
+    f(t, y, k1_);
+    y += h * k1_;
+    count(stats, 1);
+  }
+  template <class Rhs>  // y+ = y + h (k1 + k2) / 2, k2 at (t + h, y + h k1)
+  void heun(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
+    size(y);
+    f(t, y, k1_);
+    tmp_ = y + h * k1_;
+    f(t + h, tmp_, k2_);
+    y += (0.5 * h) * (k1_ + k2_);
+    count(stats, 2);
+  }
+  template <class Rhs>  // y+ = y + h k2, k2 at (t + h/2, y + h k1 / 2)
+  void midpoint(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
+    size(y);
+    f(t, y, k1_);
+    tmp_ = y + (0.5 * h) * k1_;
+    f(t + 0.5 * h, tmp_, k2_);
+    y += h * k2_;
+    count(stats, 2);
+  }
+  template <class Rhs>
+  void rk4(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
+    size(y);
+    f(t, y, k1_);
+    tmp_ = y + (0.5 * h) * k1_;
+    f(t + 0.5 * h, tmp_, k2_);
+    tmp_ = y + (0.5 * h) * k2_;
+    f(t + 0.5 * h, tmp_, k3_);
+    tmp_ = y + h * k3_;
+    f(t + h, tmp_, k4_);
+    y += (h / 6.0) * (k1_ + 2.0 * (k2_ + k3_) + k4_);
+    count(stats, 4);
+  }
+
+ private:
+  void size(const State& y) {
+    k1_.resizeLike(y);
+    k2_.resizeLike(y);
+    k3_.resizeLike(y);
+    k4_.resizeLike(y);
+    tmp_.resizeLike(y);
+  }
+  static void count(SolverStats& stats, int evaluations) {
+    stats.evaluations += evaluations;
+    ++stats.accepted;
+  }
+  State k1_, k2_, k3_, k4_, tmp_;
+};
+
+// The Dormand-Prince 5(4) pair (Hairer, Norsett & Wanner I, Table II.5.2); see
+// sim/dormand_prince.h for the error control.
+template <class State>
+class DormandPrinceCore {
+ public:
+  // One fixed step of h: the 5th-order solution, 6 evaluations.
+  template <class Rhs>
+  void step(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
+    size(y);
+    f(t, y, k_[0]);
+    ++stats.evaluations;
+    stages(f, t, y, h, stats);
+    y.swap(yNew_);
+    ++stats.accepted;
+  }
+
+  // Adaptive over [t, t + duration], landing exactly on its end; h is the first trial step
+  // (<= 0: one is picked). Returns the step to try next. Throws std::runtime_error when the
+  // step underflows or tolerances.maxSteps is exceeded; y then holds the last kept step.
+  template <class Rhs>
+  double advance(Rhs&& f, double t0, State& y, double duration, double h, const Tolerances& tol,
+                 SolverStats& stats) {
+    size(y);
+    const double tEnd = t0 + duration;
+    double t = t0;
+    f(t, y, k_[0]);
+    ++stats.evaluations;
+    if (!(h > 0.0))
+      h = tol.initialStep > 0.0 ? tol.initialStep : startingStep(f, t, y, duration, tol, stats);
+    h = std::min(h, tol.maxStep);
+    bool rejectedLast = false;
+    for (long long attempts = 0;; ++attempts) {
+      if (attempts >= tol.maxSteps)
+        throw std::runtime_error("DormandPrince: more than " + std::to_string(tol.maxSteps) +
+                                 " steps " + describe(t, h, tol) +
+                                 "; loosen the tolerances or raise Tolerances::maxSteps");
+      // Land exactly on the end; stretch by up to 1% rather than leave a sliver.
+      const bool last = t + 1.01 * h >= tEnd;
+      const double hs = last ? tEnd - t : h;
+      stages(f, t, y, hs, stats);
+      f(t + hs, yNew_, k_[6]);  // the error estimate's 7th stage, next step's first (FSAL)
+      ++stats.evaluations;
+      const double e = errorNorm(y, hs, tol);
+      if (e <= 1.0) {  // false for NaN: a non-finite stage is a rejection
+        ++stats.accepted;
+        t = last ? tEnd : t + hs;
+        y.swap(yNew_);
+        k_[0].swap(k_[6]);
+        double factor =
+            e == 0.0 ? kMaxFactor : std::clamp(kSafety * shrink(e), kMinFactor, kMaxFactor);
+        if (rejectedLast) factor = std::min(factor, 1.0);
+        rejectedLast = false;
+        const double hNew = std::min(hs * factor, tol.maxStep);
+        if (last) return hs < h ? std::max(h, hNew) : hNew;
+        h = hNew;
+      } else {
+        ++stats.rejected;
+        rejectedLast = true;
+        h = hs * (std::isfinite(e) ? std::max(kMinFactor, kSafety * shrink(e)) : kMinFactor);
+        if (h <= 1e-14 * std::max({std::abs(t), std::abs(tEnd), duration}))
+          throw std::runtime_error("DormandPrince: step size underflow " + describe(t, h, tol) +
+                                   ": the tolerance cannot be met (a singularity, a non-finite "
+                                   "force, or a problem too stiff for an explicit method)");
+      }
+    }
+  }
+
+ private:
+  static constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 10.0;
+  static constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+  static constexpr double a21 = 1.0 / 5;
+  static constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+  static constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+  static constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                          a54 = -212.0 / 729;
+  static constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
+                          a64 = 49.0 / 176, a65 = -5103.0 / 18656;
+  // b (5th order) = the 7th stage's row; b2 = b7 = 0.
+  static constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
+                          b6 = 11.0 / 84;
+  // e = b - b_hat (b_hat: the embedded 4th-order weights); e2 = 0.
+  static constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
+                          e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+
+  // err^(-1/5), the factor a 5th-order local error asks for. In float: a step factor needs no
+  // more, and powf costs a fraction of pow (it is called once a step).
+  static double shrink(double e) { return double(std::pow(float(e), -0.2f)); }
+
+  void size(const State& y) {
+    for (State& k : k_) k.resizeLike(y);
+    yNew_.resizeLike(y);
+  }
+
+  // Stages 2..6 from k_[0] = f(t, y), then yNew_ = the 5th-order solution. The weights are
+  // multiplied by h once, not once per component.
+  template <class Rhs>
+  void stages(Rhs& f, double t, const State& y, double h, SolverStats& stats) {
+    auto& k = k_;
+    yNew_ = y + (h * a21) * k[0];
+    f(t + c2 * h, yNew_, k[1]);
+    yNew_ = y + (h * a31) * k[0] + (h * a32) * k[1];
+    f(t + c3 * h, yNew_, k[2]);
+    yNew_ = y + (h * a41) * k[0] + (h * a42) * k[1] + (h * a43) * k[2];
+    f(t + c4 * h, yNew_, k[3]);
+    yNew_ = y + (h * a51) * k[0] + (h * a52) * k[1] + (h * a53) * k[2] + (h * a54) * k[3];
+    f(t + c5 * h, yNew_, k[4]);
+    yNew_ = y + (h * a61) * k[0] + (h * a62) * k[1] + (h * a63) * k[2] + (h * a64) * k[3] +
+            (h * a65) * k[4];
+    f(t + h, yNew_, k[5]);
+    yNew_ =
+        y + (h * b1) * k[0] + (h * b3) * k[2] + (h * b4) * k[3] + (h * b5) * k[4] + (h * b6) * k[5];
+    stats.evaluations += 5;
+  }
+
+  // sqrt(mean((e_i / sc_i)^2)), e = h sum e_j k_j, sc_i = atol + rtol max(|y_i|, |ynew_i|).
+  double errorNorm(const State& y, double h, const Tolerances& tol) const {
+    const auto& k = k_;
+    const double sum = (((h * e1) * k[0] + (h * e3) * k[2] + (h * e4) * k[3] + (h * e5) * k[4] +
+                         (h * e6) * k[5] + (h * e7) * k[6])
+                            .array() /
+                        (tol.atol + tol.rtol * y.array().abs().max(yNew_.array().abs())))
+                           .square()
+                           .sum();
+    return std::sqrt(sum / double(y.size()));
+  }
+
+  // Hairer's starting step (Solving ODEs I, II.4): from the sizes of y, f and f's change.
+  template <class Rhs>
+  double startingStep(Rhs& f, double t, const State& y, double duration, const Tolerances& tol,
+                      SolverStats& stats) {
+    const auto scaled = [&](const auto& v) {
+      return std::sqrt((v.array() / (tol.atol + tol.rtol * y.array().abs())).square().sum() /
+                       double(y.size()));
+    };
+    const double d0 = scaled(y), d1 = scaled(k_[0]);
+    double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+    h0 = std::min({h0, duration, tol.maxStep});
+    yNew_ = y + h0 * k_[0];
+    f(t + h0, yNew_, k_[1]);
+    ++stats.evaluations;
+    const double d2 = scaled(k_[1] - k_[0]) / h0;
+    const double d = std::max(d1, d2);
+    const double h1 = d <= 1e-15 ? std::max(1e-6, 1e-3 * h0) : std::pow(0.01 / d, 1.0 / 5.0);
+    return std::min({100.0 * h0, h1, tol.maxStep});
+  }
+
+  static std::string describe(double t, double h, const Tolerances& tol) {
+    std::ostringstream msg;
+    msg << "at t = " << t << " (step " << h << ", rtol " << tol.rtol << ", atol " << tol.atol
+        << ")";
+    return msg.str();
+  }
+
+  std::array<State, 7> k_;
+  State yNew_;
+};
+
+}  // namespace opensim::sim
