@@ -28,6 +28,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 
 add_subdirectory(sim)
+add_subdirectory(analysis)
 add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(demos)

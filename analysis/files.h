@@ -1,0 +1,32 @@
+// Small output helpers of the report: atomic text files, number formatting, CSV fields and
+// the gnuplot work-precision plots.
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include "analysis/cases.h"
+#include "analysis/sweep.h"
+
+namespace opensim::analysis {
+
+// Writes `text` to path + ".tmp", then renames it to `path`. Throws std::runtime_error
+// naming the file when it cannot.
+void writeFileAtomic(const std::filesystem::path& path, const std::string& text);
+
+// printf-style formatting of one number ("%.3g" by default); "inf" and "nan" spelled out.
+std::string number(double value, const char* format = "%.3g");
+// A CSV field: quoted (with doubled quotes) when it holds a comma, quote or newline.
+std::string csvField(const std::string& text);
+
+// True when `gnuplot` runs (gnuplot --version succeeds).
+bool gnuplotAvailable();
+// Writes dir/<case>.dat and dir/<case>.gp and runs gnuplot on them, giving dir/<case>.png:
+// error against wall time and against force evaluations, log-log, one line per method.
+// Throws std::runtime_error with gnuplot's own message when it fails, and a clear one when
+// gnuplot is missing.
+void plotWorkPrecision(const HardCase& hardCase, std::span<const SweepPoint> points,
+                       const std::filesystem::path& dir);
+
+}  // namespace opensim::analysis
