@@ -1,0 +1,65 @@
+#include "demos/accuracy_command.h"
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <memory>
+
+#include "analysis/files.h"
+#include "analysis/report.h"
+
+namespace opensim::demos {
+
+std::filesystem::path defaultAccuracyFolder() {
+#ifdef OPENSIM_SOURCE_ASSETS
+  return std::filesystem::path(OPENSIM_SOURCE_ASSETS).parent_path() / "docs" / "accuracy";
+#else
+  return std::filesystem::path("docs") / "accuracy";
+#endif
+}
+
+int runAccuracyBench(const AccuracyCommandArgs& args, std::ostream& out, std::ostream& err) {
+  const std::filesystem::path folder = args.out.empty() ? defaultAccuracyFolder() : args.out;
+  try {
+    // Fail before the long run, not after it.
+    std::filesystem::create_directories(folder);
+    if (!analysis::gnuplotAvailable()) {
+      err << "opensim bench accuracy: gnuplot was not found on the PATH; it draws the "
+             "work-precision plots. Install it (Debian: apt-get install gnuplot-nox, in "
+             "scripts/install-deps.sh) and run again\n";
+      return 2;
+    }
+    const analysis::Report report = analysis::runReport(args.quick, &out);
+    out << "\nObserved orders (minus the log-log slope of error against work):\n"
+        << analysis::ordersText(report);
+    analysis::writeReport(report, folder,
+                          std::string("opensim bench accuracy") + (args.quick ? " --quick" : ""));
+    out << "report: " << (folder / "README.md").string() << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    err << "opensim bench accuracy: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+void addBenchCommand(CLI::App& app, std::function<void(int)> setExit) {
+  CLI::App* bench = nullptr;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_name() == "bench") bench = sub;
+  if (!bench) {
+    bench = app.add_subcommand("bench", "Measurements of the library itself");
+    bench->require_subcommand(1);
+  }
+  auto args = std::make_shared<AccuracyCommandArgs>();
+  CLI::App* accuracy = bench->add_subcommand(
+      "accuracy",
+      "Work-precision report: every integrator on the hard cases (Kepler e = 0.9, Arenstorf, "
+      "springs, stiff rope and cloth, Rutherford, tunnelling), error against force "
+      "evaluations and time, observed orders, stability limits; CSV, Markdown and PNG plots");
+  accuracy->add_option("--out", args->out,
+                       "Output folder (default: the source tree's docs/accuracy)");
+  accuracy->add_flag("--quick", args->quick, "Fewer steps and shorter runs (a smoke run)");
+  accuracy->callback([args, setExit] { setExit(runAccuracyBench(*args, std::cout, std::cerr)); });
+}
+
+}  // namespace opensim::demos
