@@ -35,6 +35,14 @@ TEST(ContextTest, BackgroundGradientRunsFromTopToBottom) {
   EXPECT_NEAR(frame.pixel(8, 32)[2], 188, 8);
 }
 
+TEST(ContextTest, ShadersRunOnTheMinimumCoreVersion) {
+  ContextOptions gl33{32, 32, 4, 3, 3};  // the shaders are GLSL 3.30: 3.3 core suffices
+  OffscreenContext context(gl33);
+  Renderer renderer(context, OPENSIM_SHADER_DIR);
+  renderer.beginFrame(Camera{}, {{1, 1, 1, 1}, {1, 1, 1, 1}});
+  EXPECT_EQ(renderer.finishFrame().pixel(16, 16)[0], 255);
+}
+
 TEST(ContextTest, TwoContextsOneAfterAnother) {
   for (int i = 0; i < 2; ++i) {
     OffscreenContext context({8, 8, 4});
