@@ -65,7 +65,7 @@ class ExplosionDemo : public ParticleDemo {
     r.drawLines(edges, {0.9f, 0.5f, 0.3f, 0.25f * fade}, 1);
     const auto x = toFloat(particles().positions());
     const render::Texture& fire = r.texture(c.assets.file("textures/fire_sprite.png"));
-    r.drawSprites(x, colours, 0.07f * reach * (1 + t), &fire, render::Blend::Additive);
+    r.drawSprites(x, colours, 0.075f * reach * (1 + 0.5f * t), &fire, render::Blend::Additive);
     if (age() < 0.5) {  // the flash of the burst itself
       const std::array<render::Vec3f, 1> origin{render::Vec3f::Zero()};
       const std::array<render::Color, 1> flash{render::Color(1, 0.9f, 0.7f, float(1 - 2 * age()))};

@@ -79,7 +79,7 @@ class FireworksDemo : public ParticleDemo {
     for (int i = 0; i < ps.size(); ++i) colours[size_t(i)] = lifeColour(float(ps.lifetime(i)));
     const auto x = toFloat(ps.positions());
     const render::Texture& spark = r.texture(c.assets.file("textures/spark.png"));
-    r.drawSprites(x, colours, 0.06f * height, &spark, render::Blend::Additive);
+    r.drawSprites(x, colours, 0.047f * height, &spark, render::Blend::Additive);
     // The crater glows.
     const std::array<render::Vec3f, 1> mouth{render::Vec3f(0, 0.02f * height, 0)};
     const std::array<render::Color, 1> glow{render::Color(1, 0.55f, 0.18f, 0.9f)};
