@@ -53,7 +53,8 @@ enum class Blend {
 class Renderer {
  public:
   // Compiles every shader in shaderDir; throws RenderError naming a missing file, or the
-  // file and the GLSL log of one that does not compile or link.
+  // file and the GLSL log of one that does not compile or link. The context must outlive
+  // the Renderer (and any Texture): declare it first.
   Renderer(OffscreenContext& context, const std::filesystem::path& shaderDir);
   ~Renderer();
   Renderer(const Renderer&) = delete;
