@@ -93,7 +93,7 @@ DemoInfo clothDemo() {
   d.description = "A spring grid held by one edge falls under its weight, braked by the air";
   d.section = "5.2.5";
   d.defaultSeconds = 10;
-  d.stillTimes = {0, 1.5, 9};
+  d.stillTimes = {0, 3.5, 9};
   d.defaultOverlays = "";
   d.params = {
       real("ks", 30, 0.1, 1e4, "spring stiffness of every edge"),

@@ -61,13 +61,6 @@ class ReconstructionDemo : public ParticleDemo {
     r.beginFrame(render::Camera::orbit({0, 0, 0}, 235, azimuth, 22),
                  render::Background{{0.20f, 0.22f, 0.28f, 1}, {0.05f, 0.05f, 0.07f, 1}},
                  render::Light{{-0.5f, -0.9f, -0.4f}, {1, 1, 1}, 0.3f});
-    if (c.overlays.field) {
-      drawFieldBox(r, *field_);
-      // The equatorial layer, within the sphere the grid inscribes: inside the sphere the
-      // vectors point out, outside they point in.
-      drawFieldArrows(r, *field_, {4, 1, 98}, 6.0f);
-    }
-
     sim::Mesh shape = mesh_;
     sim::updateMeshFromParticles(shape, particles());
     render::Material skin;
@@ -76,6 +69,13 @@ class ReconstructionDemo : public ParticleDemo {
     skin.specular = 0.35f;
     r.drawMesh(toMeshData(shape), skin);
     r.drawGround(-80, 170, 20);  // after the opaque mesh: fewer pixels to shade
+    if (c.overlays.field) {
+      drawFieldBox(r, *field_);
+      // The equatorial layer, within the sphere the grid inscribes: inside the sphere the
+      // vectors point out, outside they point in.
+      drawFieldArrows(r, *field_, {4, 1, 98}, 6.0f);
+    }
+
     if (c.overlays.springs) drawSprings(r, particles(), springs_, 1.0f);
     drawParticleOverlays(r, sim_, c.overlays, 10.0f);
   }
