@@ -167,7 +167,8 @@ HardCase oscillatorCase(const Oscillator& o, double periods, int halvings) {
   what << (o.zeta > 0 ? "damped" : "undamped") << " spring, omega " << o.omega << ", zeta "
        << o.zeta << ", " << periods << " periods";
   c.description = what.str();
-  c.errorMeasure = "max(|x - x_exact|, |v - v_exact| / omega) at the end / amplitude";
+  c.errorMeasure =
+      "max over the steps of max(|x - x_exact|, |v - v_exact| / omega), unit amplitude";
   const double period = 2.0 * kPi / o.omega, T = periods * period;
   c.plan.coarsestStep = period / 8.0;
   c.plan.halvings = halvings;

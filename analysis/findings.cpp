@@ -68,13 +68,16 @@ std::string findingsMarkdown(const Report& r) {
       if (o.caseName == caseName && o.label == label && o.observed) return o.observed->order;
     return 0.0;
   };
-  if (orderOf("kepler-e0.9", "symplectic-euler") > 1.5 ||
-      orderOf("rutherford", "symplectic-euler") > 1.5)
-    md << "  Symplectic Euler measures order 2 on the Kepler return and the Rutherford angle: it "
-          "is velocity Verlet conjugated by a half kick (v += h a / 2), an O(h) change of the "
-          "velocity alone, which vanishes far from the nucleus and, at the Kepler pericentre, is "
-          "perpendicular to the velocity, changing neither energy nor period; so only Verlet's "
-          "O(h^2) is left in those errors. With damping (the springs, the rope) it is order 1.\n";
+  std::string superconvergent;
+  for (const char* c : {"kepler-e0.9", "rutherford"})
+    if (orderOf(c, "symplectic-euler") > 1.5) superconvergent += std::string(" ") + c;
+  if (!superconvergent.empty())
+    md << "  Symplectic Euler measures order 2 on" << superconvergent
+       << ": it is velocity Verlet conjugated by a half kick (v += h a / 2), an O(h) change of "
+          "the velocity alone, which vanishes far from the nucleus (the Rutherford angle is read "
+          "there) and, at the Kepler pericentre, is perpendicular to the velocity, changing "
+          "neither energy nor period; so only Verlet's O(h^2) is left in those errors. With "
+          "damping (the springs, the rope) it is order 1.\n";
   md << "  The adaptive dopri5's slopes against work exceed 5 at loose tolerances, where a "
         "floor of steps (starting-step selection, the few steps any run needs) dominates the "
         "cost; on the stiff scenes its cost is set by stability, not by the tolerance, and "
@@ -109,8 +112,8 @@ std::string findingsMarkdown(const Report& r) {
     if (s.method != sim::Integrator::ImplicitEuler)
       worst = std::max(worst, std::abs(s.measured - s.theory));
   md << "- **Stability.** The measured limits of omega h match the stability polynomials "
-        "within "
-     << number(worst, "%.1e")
+     << (worst < 1e-9 ? std::string("to the bisection's resolution (1e-12 relative)")
+                      : "within " + number(worst, "%.1e"))
      << " (table below): Euler, Heun and midpoint grow on the undamped spring at any step, "
         "RK4 holds to 2 sqrt 2, symplectic Euler and velocity Verlet to 2, the fixed-step "
         "dopri5 only to about 1 (its stability polynomial leaves the imaginary axis early); "

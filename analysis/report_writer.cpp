@@ -180,7 +180,7 @@ void writeReport(const Report& report, const fs::path& dir, const std::string& c
      << "## Observed orders\n\nMinus the log-log slope of error against force evaluations "
         "(for a fixed step, the slope against the step), over the longest run of stable points "
         "with error between each case's floor (round-off) and ceiling (pre-asymptotic). `-`: "
-        "fewer than two such points; n/a: the method does not apply.\n\n"
+        "fewer than three such points; n/a: the method does not apply.\n\n"
      << ordersTable(report) << "\n## Cheapest setting for an error target\n\nLeast wall "
      << "time among the sweep's stable runs whose error is under the target (with its force "
         "evaluations; evaluations understate implicit Euler's cost, a Jacobian and a "

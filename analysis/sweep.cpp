@@ -115,7 +115,7 @@ std::optional<OrderEstimate> observedOrder(std::span<const SweepPoint> series, d
     }
     i = j;
   }
-  if (bestLength < 2) return std::nullopt;
+  if (bestLength < 3) return std::nullopt;  // two points cannot show a straight line
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (size_t k = bestBegin; k < bestBegin + bestLength; ++k) {
     const double x = std::log(double(series[k].result.evaluations));

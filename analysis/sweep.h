@@ -72,8 +72,8 @@ RunResult measure(const RunFunction& run, const SolverSetting& setting, double m
 // Observed order of one series (points of one label, as sweep() returns them): minus the
 // least-squares slope of log(error) against log(evaluations) over the longest run of
 // consecutive stable points with error in [floor, ceiling], each costing at least 1.2 times
-// the one before (for a fixed step, the slope against the step). nullopt with fewer than 2
-// such points.
+// the one before (for a fixed step, the slope against the step). nullopt with fewer than 3
+// such points (two cannot show that the error is on a straight line, i.e. asymptotic).
 struct OrderEstimate {
   double order = 0.0;
   int points = 0;
