@@ -1,11 +1,5 @@
 # opensim::demos — the ten thesis demos, their registry, and the render job; and the
 # `opensim` program. Each demo is one file; registry.cpp lists them.
-# Until the layers below exist (they are built in parallel), there is nothing to build here.
-if(NOT TARGET opensim_render OR NOT TARGET opensim_io OR NOT TARGET opensim_sim OR NOT TARGET opensim_analysis)
-  message(STATUS "demos: skipped until sim, io and render exist")
-  return()
-endif()
-
 find_package(CLI11 REQUIRED)
 
 file(GLOB demo_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -1,11 +1,5 @@
 # Physics tests of the demos: each demo's simulation (no rendering) against theory.
-if(NOT TARGET opensim_demos)
-  return()
-endif()
 file(GLOB demo_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(NOT demo_test_sources)
-  return()  # the demos' tests are being written
-endif()
 add_executable(opensim_demo_tests ${demo_test_sources})
 target_link_libraries(opensim_demo_tests PRIVATE opensim::demos GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_demo_tests PRIVATE

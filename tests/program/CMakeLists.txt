@@ -1,7 +1,4 @@
 # End-to-end tests of the opensim program, run as a child process like a user would.
-if(NOT TARGET opensim)
-  return()
-endif()
 pkg_check_modules(PROGRAM_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 add_executable(opensim_program_tests
   program_test.cpp
