@@ -26,6 +26,10 @@ class ExplosionDemo : public ParticleDemo {
     // calculateForce does nothing: no forces are added.
     nextExplosion_ = first_;
     if (first_ <= 0) afterStep(0);  // an explosion at t = 0
+    std::mt19937 sky(11);  // decoration only: its own fixed seed, never the physics' stream
+    std::normal_distribution<float> gauss;
+    for (auto& s : stars_)
+      s = 4000.0f * render::Vec3f(gauss(sky), gauss(sky), gauss(sky)).normalized();
   }
 
   void draw(DrawContext& c) const override {
@@ -34,7 +38,8 @@ class ExplosionDemo : public ParticleDemo {
     const float azimuth = 25 + 6 * float(time());
     r.beginFrame(render::Camera::orbit({0, 0, 0}, 3.0f * reach, azimuth, 15),
                  render::Background{{0.03f, 0.03f, 0.06f, 1}, {0, 0, 0, 1}});
-    r.drawGround(-1.15f * reach, 4 * reach, reach / 5, {0.16f, 0.16f, 0.18f, 1});
+    // A night sky instead of a ground (a ground would double the frame's fill cost).
+    r.drawPoints(stars_, 2.0f, {0.75f, 0.8f, 0.95f, 0.7f});
     if (!exploded_) return;  // nothing has happened yet
 
     // Hot white-yellow at the burst, cooling through orange to a dim red, fading out.
@@ -102,6 +107,7 @@ class ExplosionDemo : public ParticleDemo {
   double amplitude_, first_, every_;
   double nextExplosion_ = 0, lastExplosion_ = 0;
   bool exploded_ = false;
+  std::array<render::Vec3f, 700> stars_;
   std::mt19937_64 rng_;
 };
 
