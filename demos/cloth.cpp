@@ -61,7 +61,6 @@ class ClothDemo : public ParticleDemo {
     fabric.doubleSided = true;
     r.drawMesh(toMeshData(cloth), fabric);
     drawRail(r);
-    r.drawGround(-200, 220, 20);  // after the opaque things: fewer pixels to shade
 
     if (c.overlays.springs) drawSprings(r, particles(), springs_, 1.2f);
     drawParticleOverlays(r, sim_, c.overlays, 12.0f);

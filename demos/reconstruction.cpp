@@ -68,7 +68,6 @@ class ReconstructionDemo : public ParticleDemo {
     skin.color = {0.95f, 0.85f, 0.7f, 1};
     skin.specular = 0.35f;
     r.drawMesh(toMeshData(shape), skin);
-    r.drawGround(-80, 170, 20);  // after the opaque mesh: fewer pixels to shade
     if (c.overlays.field) {
       drawFieldBox(r, *field_);
       // The equatorial layer, within the sphere the grid inscribes: inside the sphere the

@@ -75,8 +75,7 @@ class WaterDemo : public ParticleDemo {
     water.specular = 0.5f;
     water.shininess = 180;
     r.drawMesh(data, water);
-    r.drawGround(-45, 150, 15, {0.20f, 0.23f, 0.26f, 1});  // after the water: less to shade
-    drawPoolRim(r);
+    drawPool(r, r.texture(c.assets.file("textures/checker.png")));
 
     if (c.overlays.springs) {
       // Lifted along the normals so the lines are not buried in the surface they lie on.
@@ -91,21 +90,39 @@ class WaterDemo : public ParticleDemo {
   }
 
  private:
-  // The pinned border as a thin frame, so the fixed edge reads as the pool's rim.
-  void drawPoolRim(render::Renderer& r) const {
+  // The pool: the pinned border as a rim, and walls down from it (a ground plane would cost
+  // far more to shade than these few pixels).
+  void drawPool(render::Renderer& r, const render::Texture& tiles) const {
     const auto& x = particles().positions();
-    std::vector<render::Vec3f> ends;
-    auto edge = [&](int a, int b) {
-      ends.push_back(x.col(a).cast<float>() + render::Vec3f(0, 0.8f, 0));
-      ends.push_back(x.col(b).cast<float>() + render::Vec3f(0, 0.8f, 0));
-    };
-    edge(0, 15);
-    edge(15, 255);
-    edge(255, 240);
-    edge(240, 0);
-    r.drawLines(ends, {0.75f, 0.8f, 0.85f, 1}, 3);
+    const int corners[5] = {0, 15, 255, 240, 0};
+    std::vector<render::Vec3f> rim;
+    render::MeshData walls;
+    for (int side = 0; side < 4; ++side) {
+      const render::Vec3f a = x.col(corners[side]).cast<float>();
+      const render::Vec3f b = x.col(corners[side + 1]).cast<float>();
+      rim.push_back(a + render::Vec3f(0, 0.8f, 0));
+      rim.push_back(b + render::Vec3f(0, 0.8f, 0));
+      const render::Vec3f down(0, -kPoolDepth, 0);
+      const render::Vec3f outward = (a + b).normalized();  // the pool is centred on the origin
+      const auto first = static_cast<std::uint32_t>(walls.positions.size());
+      const render::Vec3f quad[4] = {a, b, b + down, a + down};
+      const Eigen::Vector2f uv[4] = {{0, 0.25f}, {2, 0.25f}, {2, 0}, {0, 0}};  // 16 x 2 tiles
+      for (int k = 0; k < 4; ++k) {
+        walls.positions.push_back(quad[k]);
+        walls.normals.push_back(outward);
+        walls.uvs.push_back(uv[k]);
+      }
+      for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) walls.indices.push_back(first + k);
+    }
+    render::Material stone;
+    stone.texture = &tiles;
+    stone.color = {0.62f, 0.7f, 0.78f, 1};
+    stone.specular = 0.1f;
+    r.drawMesh(walls, stone);
+    r.drawLines(rim, {0.75f, 0.8f, 0.85f, 1}, 3);
   }
 
+  static constexpr float kPoolDepth = 150.0f / 8;  // square tiles
   sim::Mesh mesh_;
   sim::SpringList springs_;
 };
