@@ -18,12 +18,12 @@ namespace od = opensim::demos;
 
 namespace {
 
-struct Run {
+struct ProgramRun {
   int exitCode;
   std::string output;  // stdout and stderr
 };
 
-Run run(const std::string& arguments, const std::string& environment = "") {
+ProgramRun run(const std::string& arguments, const std::string& environment = "") {
   const std::string command = environment + " " OPENSIM_PROGRAM " " + arguments + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   EXPECT_NE(pipe, nullptr) << command;
@@ -47,7 +47,7 @@ TEST_P(EveryDemo, RendersAPlayableVideoAndItsStills) {
   const fs::path out = freshFolder(name);
   constexpr int kFps = 30;
   constexpr double kSeconds = 0.3;  // 9 frames
-  const Run r = run("render " + name + " --width 160 --height 96 --fps 30 --seconds 0.3 "
+  const ProgramRun r = run("render " + name + " --width 160 --height 96 --fps 30 --seconds 0.3 "
                     "--stills 0,0.2 --out " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
 
@@ -79,10 +79,10 @@ std::vector<std::string> demoNames() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryDemo, ::testing::ValuesIn(demoNames()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& param) { return param.param; });
 
 TEST(Program, ListNamesEveryDemoAndItsSection) {
-  const Run r = run("list");
+  const ProgramRun r = run("list");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const auto& d : od::registry()) {
     EXPECT_NE(r.output.find(d.name), std::string::npos) << d.name;
@@ -92,7 +92,7 @@ TEST(Program, ListNamesEveryDemoAndItsSection) {
 
 TEST(Program, ListParamsShowsEachParameterWithItsDefault) {
   const auto& d = od::registry().front();
-  const Run r = run("list --params " + d.name);
+  const ProgramRun r = run("list --params " + d.name);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const auto& p : d.params) {
     EXPECT_NE(r.output.find(p.key), std::string::npos) << p.key;
@@ -101,7 +101,7 @@ TEST(Program, ListParamsShowsEachParameterWithItsDefault) {
 }
 
 TEST(Program, UnknownDemoListsTheValidOnes) {
-  const Run r = run("render no-such-demo --out " + freshFolder("unknown").string());
+  const ProgramRun r = run("render no-such-demo --out " + freshFolder("unknown").string());
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("unknown demo 'no-such-demo'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(od::registry().front().name), std::string::npos) << r.output;
@@ -109,7 +109,7 @@ TEST(Program, UnknownDemoListsTheValidOnes) {
 
 TEST(Program, UnknownParameterListsTheValidOnes) {
   const auto& d = od::registry().front();
-  const Run r = run("render " + d.name + " --set nosuchkey=1 --out " +
+  const ProgramRun r = run("render " + d.name + " --set nosuchkey=1 --out " +
                     freshFolder("badkey").string());
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("unknown parameter 'nosuchkey'"), std::string::npos) << r.output;
@@ -120,7 +120,7 @@ TEST(Program, BadValueNamesTheParameterAndItsRange) {
   const auto& d = od::registry().front();
   const auto& p = d.params.front();
   for (const std::string value : {"abc", "1e300"}) {
-    const Run r = run("render " + d.name + " --set " + p.key + "=" + value + " --out " +
+    const ProgramRun r = run("render " + d.name + " --set " + p.key + "=" + value + " --out " +
                       freshFolder("badvalue").string());
     EXPECT_EQ(r.exitCode, 2) << value;
     EXPECT_NE(r.output.find("'" + p.key + "'"), std::string::npos) << r.output;
@@ -140,7 +140,7 @@ TEST(Program, MissingAssetNamesTheFileAndTheRegenerateCommandAndKeepsEarlierOutp
   }
   const fs::path out = freshFolder("missingasset");
   const std::string first = od::registry().front().name;
-  const Run r = run("render " + first + " " + meshDemo->name +
+  const ProgramRun r = run("render " + first + " " + meshDemo->name +
                         " --width 64 --height 48 --seconds 0.1 --out " + out.string(),
                     "OPENSIM_ASSETS=/nonexistent/assets");
   EXPECT_EQ(r.exitCode, 1) << r.output;
@@ -151,7 +151,7 @@ TEST(Program, MissingAssetNamesTheFileAndTheRegenerateCommandAndKeepsEarlierOutp
 
 TEST(Program, HelpWorksForEveryCommand) {
   for (const std::string cmd : {"--help", "list --help", "render --help", "compare --help"}) {
-    const Run r = run(cmd);
+    const ProgramRun r = run(cmd);
     EXPECT_EQ(r.exitCode, 0) << cmd << "\n" << r.output;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << cmd;
   }
