@@ -228,6 +228,7 @@ void Renderer::Impl::setLighting(ShaderProgram& program, const Material& materia
   program.set("shininess", material.shininess);
   program.set("eyePosition", camera.eye);
   program.set("gridSpacing", 0.0f);
+  program.set("gridRadius", 0.0f);
   const Texture* tex = material.texture;
   program.set("useTexture", tex ? 1 : 0);
   program.set("tex", 0);

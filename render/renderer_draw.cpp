@@ -181,8 +181,9 @@ void Renderer::drawGround(float y, float halfExtent, float spacing, const Color&
   if (!(halfExtent > 0) || !(spacing >= 0) || !std::isfinite(y)) {
     throw RenderError("drawGround: expected a finite y, halfExtent > 0 and spacing >= 0");
   }
-  const float cx = std::round(s.camera.target.x() / std::max(spacing, 1e-6f)) * spacing;
-  const float cz = std::round(s.camera.target.z() / std::max(spacing, 1e-6f)) * spacing;
+  // Centred under the target, snapped to whole grid cells so the lines stay put.
+  const auto snap = [&](float v) { return spacing > 0 ? std::round(v / spacing) * spacing : v; };
+  const float cx = snap(s.camera.target.x()), cz = snap(s.camera.target.z());
   MeshData quad;
   quad.positions = {{cx - halfExtent, y, cz - halfExtent},
                     {cx + halfExtent, y, cz - halfExtent},

@@ -17,23 +17,26 @@ uniform float shininess;
 uniform vec3 eyePosition;
 uniform float gridSpacing;  // > 0: draw grid lines every gridSpacing (ground)
 uniform vec2 gridCentre;
-uniform float gridRadius;
+uniform float gridRadius;  // > 0: the ground's radius, its rim fading out
 out vec4 fragColor;
 
 void main() {
   vec4 base = vec4(srgbToLinear(color.rgb), color.a);
   if (useTexture != 0) base *= texture(tex, texCoord);
   vec3 rgb = base.rgb;
+  float fromCentre = length(worldPos.xz - gridCentre);
   if (gridSpacing > 0.0) {
     vec2 cell = worldPos.xz / gridSpacing;
     vec2 distanceToLine = abs(fract(cell - 0.5) - 0.5) / max(fwidth(cell), vec2(1e-6));
     float line = 1.0 - min(min(distanceToLine.x, distanceToLine.y), 1.0);
-    float fade = 1.0 - smoothstep(0.3 * gridRadius, gridRadius, length(worldPos.xz - gridCentre));
+    float fade = 1.0 - smoothstep(0.3 * gridRadius, gridRadius, fromCentre);
     // Lines thinner than a pixel far away would shimmer: fade them as cells shrink.
     float cellPixels = 1.0 / max(max(fwidth(cell).x, fwidth(cell).y), 1e-6);
     rgb = mix(rgb, rgb * 1.8 + 0.01, 0.45 * line * fade * smoothstep(3.0, 12.0, cellPixels));
-    // The plane's far part melts into the background instead of ending in a hard horizon.
-    base.a *= 1.0 - smoothstep(0.55 * gridRadius, gridRadius, length(worldPos.xz - gridCentre));
+  }
+  if (gridRadius > 0.0) {
+    // The ground's far part melts into the background instead of ending in a hard horizon.
+    base.a *= 1.0 - smoothstep(0.55 * gridRadius, gridRadius, fromCentre);
   }
   if (lit != 0) {
     vec3 n = worldNormal;

@@ -1,6 +1,8 @@
 // Known primitives at a small size, with pixel values derived from the blend equations.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "render/renderer.h"
 #include "tests/render/test_scenes.h"
 
@@ -187,6 +189,28 @@ TEST_F(DrawTest, LitSurfaceFollowsLambertInLinearLight) {
   const image::Image img = renderer.finishFrame();
   // Linear 0.5 encodes to sRGB 0.7354 -> 187.5; a gamma-unaware shader would give 128.
   expectNear(at(img, 32, 32), {188, 188, 188}, 1, "half-lit white");
+}
+
+TEST_F(DrawTest, GroundIsLitUnderTheTargetAndFadesOutAtItsRim) {
+  // Looking straight down from 30 units with a 45 degree field of view: 64 px span
+  // 2 * 30 tan 22.5 = 24.9 units, 2.58 px a unit. Light straight down, no ambient.
+  renderer.beginFrame(Camera::orbit({0, 0, 0}, 30, 0, 90), blackBackground(),
+                      Light{Vec3f(0, -1, 0), Vec3f(1, 1, 1), 0});
+  renderer.drawGround(0, 10, 0, {0.5f, 0.5f, 0.5f, 1});
+  const image::Image img = renderer.finishFrame();
+  // Blinn-Phong in linear light: diffuse 1 times the colour, plus the ground's specular
+  // 0.05 (the half vector is the normal when light and eye are both overhead).
+  const auto toLinear = [](double c) { return std::pow((c + 0.055) / 1.055, 2.4); };
+  const auto toSrgb = [](double c) { return 1.055 * std::pow(c, 1 / 2.4) - 0.055; };
+  const int lit = static_cast<int>(std::lround(255 * toSrgb(toLinear(0.5) + 0.05)));  // 140
+  expectNear(at(img, 32, 32), {lit, lit, lit}, 1, "fully lit");
+  // 23 px diagonally off the centre is (8.9, 8.9) units: inside the 20x20 square but
+  // 12.6 units out, beyond the fading rim at radius 10.
+  for (const auto& [x, y] : {std::pair{55, 55}, {9, 9}, {55, 9}, {9, 55}}) {
+    expectNear(at(img, x, y), {0, 0, 0}, 0, "beyond the rim");
+  }
+  // 3.9 units out the highlight has dropped to cos(3.7 deg)^32 = 0.93 of its peak.
+  expectNear(at(img, 32 + 10, 32), {lit, lit, lit}, 1, "3.9 units out: before the fade");
 }
 
 TEST_F(DrawTest, SpheresPointsLinesAndTextCoverWhereTheyAre) {
