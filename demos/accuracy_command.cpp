@@ -7,6 +7,7 @@
 
 #include "analysis/files.h"
 #include "analysis/report.h"
+#include "demos/solver_choice.h"
 
 namespace opensim::demos {
 
@@ -42,6 +43,33 @@ int runAccuracyBench(const AccuracyCommandArgs& args, std::ostream& out, std::os
   }
 }
 
+int runDemoSolverBench(const DemoSolverArgs& args, std::ostream& out, std::ostream& err) {
+  const std::filesystem::path folder = args.out.empty() ? defaultAccuracyFolder() : args.out;
+  try {
+    std::vector<const DemoInfo*> demos;
+    if (args.names.empty()) {
+      for (const auto& d : registry()) demos.push_back(&d);
+    } else {
+      for (const auto& name : args.names) demos.push_back(&findDemo(name));
+    }
+    std::filesystem::create_directories(folder);
+    const Assets assets = Assets::locate();
+    std::vector<SolverChoice> choices;
+    for (const DemoInfo* d : demos) {
+      choices.push_back(chooseSolver(*d, assets, {d->accuracy.tolerance, 30, d->defaultSeconds, {}}));
+      out << choiceText(choices.back()) << std::flush;
+    }
+    const std::string command = "opensim bench demos";
+    analysis::writeFileAtomic(folder / "demos.md", choicesMarkdown(choices, command));
+    analysis::writeFileAtomic(folder / "demos.csv", choicesCsv(choices));
+    out << "report: " << (folder / "demos.md").string() << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    err << "opensim bench demos: " << e.what() << "\n";
+    return 2;
+  }
+}
+
 void addBenchCommand(CLI::App& app, std::function<void(int)> setExit) {
   CLI::App* bench = nullptr;
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
@@ -60,6 +88,17 @@ void addBenchCommand(CLI::App& app, std::function<void(int)> setExit) {
                        "Output folder (default: the source tree's docs/accuracy)");
   accuracy->add_flag("--quick", args->quick, "Fewer steps and shorter runs (a smoke run)");
   accuracy->callback([args, setExit] { setExit(runAccuracyBench(*args, std::cout, std::cerr)); });
+
+  auto demoArgs = std::make_shared<DemoSolverArgs>();
+  CLI::App* demos = bench->add_subcommand(
+      "demos",
+      "Each demo's solver by measurement: every integrator at 1, 2, 3, 4, 6, ... sub-steps a "
+      "frame, scored with the demo's own error measure; writes demos.md and demos.csv");
+  demos->add_option("names", demoArgs->names, "Demos (default: all)");
+  demos->add_option("--out", demoArgs->out,
+                    "Output folder (default: the source tree's docs/accuracy)");
+  demos->callback(
+      [demoArgs, setExit] { setExit(runDemoSolverBench(*demoArgs, std::cout, std::cerr)); });
 }
 
 }  // namespace opensim::demos

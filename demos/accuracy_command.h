@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -27,7 +29,15 @@ std::filesystem::path defaultAccuracyFolder();
 // Runs the report; progress and the orders go to `out`, errors to `err`. Returns the exit code.
 int runAccuracyBench(const AccuracyCommandArgs& args, std::ostream& out, std::ostream& err);
 
-// Adds `bench accuracy` to app (and `bench` itself unless another command added it). When
+struct DemoSolverArgs {
+  std::filesystem::path out;       // empty: defaultAccuracyFolder()
+  std::vector<std::string> names;  // empty: every demo
+};
+// `opensim bench demos`: chooses every demo's solver (demos/solver_choice.h) at its own
+// tolerance and default length, prints the tables and writes demos.md and demos.csv.
+int runDemoSolverBench(const DemoSolverArgs& args, std::ostream& out, std::ostream& err);
+
+// Adds `bench accuracy` and `bench demos` to app (and `bench` itself unless another command added it). When
 // given, its callback runs the report and passes the exit code to setExit.
 void addBenchCommand(CLI::App& app, std::function<void(int)> setExit);
 

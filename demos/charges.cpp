@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "demos/drawing.h"
+#include "demos/error_measures.h"
 #include "demos/particle_demo.h"
 #include "sim/forces.h"
 
@@ -81,9 +82,14 @@ DemoInfo chargesDemo() {
       real("charge", 1, 0.001, 100, "charge q of every particle"),
       real("mass", 1, 0.001, 1e6, "mass of every particle"),
       real("inner", 5, 0.5, 9.5, "start position |x| of the inner charges"),
-      integratorParam(sim::Integrator::RK4),
-      stepParam(0.005),
+      // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
+      // "charges velocity-verlet x1" (`opensim bench demos`).
+      integratorParam(sim::Integrator::VelocityVerlet),
+      stepParam(1.0 / 30),
   };
+  // Error: how far the charges stray from a far finer run, over the 20 units the fixed
+  // charges span (1e-3 of it is under a pixel at 720p).
+  d.accuracy = deviationFromReference("the fixed charges' span", 20);
   d.create = [](const Params& p, const Assets&) { return std::make_unique<ChargesDemo>(p); };
   return d;
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "demos/drawing.h"
+#include "demos/error_measures.h"
 #include "demos/particle_demo.h"
 #include "io/mesh_io.h"
 #include "sim/forces.h"
@@ -29,6 +30,7 @@ class ClothDemo : public ParticleDemo {
     // ss.createFromMesh(mesh, SPRINGSYSTEM_USE_MESH_SIZE, 30, 2); mesh.assignToParticleSystem(ss)
     auto& ps = sim_.particles();
     sim::addParticlesFromMesh(ps, mesh_, p.real("mass"));
+    side_ = (ps.positions().rowwise().maxCoeff() - ps.positions().rowwise().minCoeff()).maxCoeff();
     springs_ =
         sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"), p.real("kd"));
     sim_.forces().add<sim::SpringForce>(springs_);
@@ -39,6 +41,9 @@ class ClothDemo : public ParticleDemo {
     // Block one edge of the cloth: for (i = 1; i < 15; i++) block(i)
     for (int i = 1; i < 15; ++i) ps.block(i);
   }
+
+  // The grid's side, as loaded: what the camera frames.
+  double side() const { return side_; }
 
   void draw(DrawContext& c) const override {
     auto& r = c.renderer;
@@ -80,6 +85,7 @@ class ClothDemo : public ParticleDemo {
   }
 
   sim::Mesh mesh_;
+  double side_ = 1;
   sim::SpringList springs_;
 };
 
@@ -100,9 +106,14 @@ DemoInfo clothDemo() {
       real("g", 9, 0, 100, "gravity: the weight is (0, -g, 0) times the mass"),
       real("viscosity", 0.1, 0, 100, "air viscosity k (force -k v)"),
       real("mass", 1, 0.001, 1000, "mass of every particle"),
+      // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
+      // "cloth rk4 x1" (`opensim bench demos`).
       integratorParam(sim::Integrator::RK4),
       stepParam(1.0 / 30),
   };
+  d.accuracy = deviationFromReference("the cloth's side", [](const Demo& run) {
+    return static_cast<const ClothDemo&>(run).side();
+  });
   d.create = [](const Params& p, const Assets& a) { return std::make_unique<ClothDemo>(p, a); };
   return d;
 }

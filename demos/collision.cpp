@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "demos/drawing.h"
+#include "demos/error_measures.h"
 #include "demos/particle_demo.h"
 #include "sim/forces.h"
 
@@ -53,6 +54,8 @@ class CollisionDemo : public ParticleDemo {
     ParticleDemo::step(frameSeconds);
     record();
   }
+
+  double startHeight() const { return trail_[0].y(); }
 
   void draw(DrawContext& c) const override {
     auto& r = c.renderer;
@@ -142,9 +145,19 @@ DemoInfo collisionDemo() {
            "inside-triangle tolerance: a distance for 'edges', an area for 'area'"),
       choice("inside", {"edges", "area"},
              "inside-triangle test: robust edge functions, or the thesis's sum of areas"),
-      integratorParam(sim::Integrator::RK4),
-      stepParam(0.01),
+      // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
+      // "collision symplectic-euler x32" (`opensim bench demos`).
+      integratorParam(sim::Integrator::SymplecticEuler),
+      stepParam(1.0 / 960),
   };
+  // Error: distance from a far finer run (the bounces' timing and height), over the height
+  // the particle falls from. Each contact is resolved to a sub-step, so every method's error
+  // is first order in the step (the report shows equal errors at equal steps); 5e-3 of the
+  // drop is half the ball's radius.
+  d.accuracy = deviationFromReference(
+      "the start height",
+      [](const Demo& run) { return double(static_cast<const CollisionDemo&>(run).startHeight()); },
+      5e-3);
   d.create = [](const Params& p, const Assets&) { return std::make_unique<CollisionDemo>(p); };
   return d;
 }

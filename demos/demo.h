@@ -4,6 +4,7 @@
 // registry.cpp with its name, description and thesis section.
 #pragma once
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -65,6 +66,22 @@ class Demo {
   virtual std::string solverLabel() const = 0;
 };
 
+// How a demo measures its own error, so that its default solver can be chosen by measurement
+// (docs/accuracy/demos.md, `opensim bench demos`) and `opensim render --tolerance X` can pick
+// one: the default integrator and step are the cheapest that keep this error under
+// `tolerance` over the demo's default length at 30 frames a second.
+struct ErrorMeasure {
+  std::string what;        // e.g. "max particle distance from the reference / 20"
+  double tolerance = 1e-3;  // the tolerance the default solver meets
+  // The run's error at the current frame. `reference` holds the particle positions of the
+  // same demo at the same frame, stepped with RK4 at solver_choice.h's kReferenceSubsteps
+  // sub-steps a frame (null when needsReference is false). A run's error is the largest over
+  // its frames (only the last one's with finalFrameOnly).
+  std::function<double(const Demo& run, const Eigen::Matrix3Xd* reference)> atFrame;
+  bool needsReference = true;
+  bool finalFrameOnly = false;
+};
+
 struct DemoInfo {
   std::string name;         // command-line name, e.g. "charges"
   std::string title;        // overlay title, e.g. "Electric charges"
@@ -74,6 +91,7 @@ struct DemoInfo {
   std::vector<double> stillTimes;  // moments (s) written as PNG by default
   std::string defaultOverlays;     // used when --show is not given, e.g. "velocities,forces"
   std::vector<ParamSpec> params;
+  ErrorMeasure accuracy;  // see ErrorMeasure; every demo states one
   std::function<std::unique_ptr<Demo>(const Params&, const Assets&)> create;
 
   // Resolves `assignments` against `params` and builds the demo.

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "demos/drawing.h"
+#include "demos/error_measures.h"
 #include "demos/particle_demo.h"
 
 namespace opensim::demos {
@@ -94,6 +95,12 @@ class ExplosionDemo : public ParticleDemo {
   // [-a/2, a/2) (the thesis draws rand() % a - a/2, integers; these are continuous).
   double age() const { return time() - lastExplosion_; }  // seconds since the last burst
 
+ public:
+  // The cloud's width when the next burst comes (at most 4 s after the last).
+  double cloudSize() const { return amplitude_ * std::min(every_, 4.0); }
+
+ private:
+
   void explode() {
     auto& ps = sim_.particles();
     std::uniform_real_distribution<double> component(-amplitude_ / 2, amplitude_ / 2);
@@ -128,9 +135,15 @@ DemoInfo explosionDemo() {
       real("first", 1, 0, 100, "time of the first explosion (s)"),
       real("every", 4, 0.1, 100, "seconds between explosions"),
       integer("seed", 1, 0, 2147483647, "random seed (the same seed gives the same bursts)"),
+      // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
+      // "explosion euler x1" (`opensim bench demos`).
       integratorParam(sim::Integrator::Euler),
       stepParam(1.0 / 30),
   };
+  // No force acts between bursts, so every method is exact; the error is there to show it.
+  d.accuracy = deviationFromReference("the cloud's width", [](const Demo& run) {
+    return static_cast<const ExplosionDemo&>(run).cloudSize();
+  });
   d.create = [](const Params& p, const Assets&) { return std::make_unique<ExplosionDemo>(p); };
   return d;
 }

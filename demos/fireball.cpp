@@ -99,8 +99,20 @@ DemoInfo fireballDemo() {
       integer("seed", 1, 0, 1000000000, "seed of the initial velocities"),
       real("size", 30, 1, 200, "side of each particle's square (world units)"),
       choice("texture", {"on", "off"}, "fire texture on the squares (off: plain squares)"),
-      integratorParam(sim::Integrator::Euler),
-      stepParam(0.01),
+      // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
+      // "fireball symplectic-euler x1" (`opensim bench demos`).
+      integratorParam(sim::Integrator::SymplecticEuler),
+      stepParam(1.0 / 30),
+  };
+  // Error: the ball's size, the RMS distance of its particles from the centre, against a far
+  // finer run. Each particle's own path is chaotic (the field jumps at every cell face), and
+  // it is drawn as a 30-unit sprite, so what shows is the size of the whole cloud.
+  d.accuracy.what = "|RMS radius - the reference's| / the reference's";
+  d.accuracy.tolerance = 1e-2;
+  d.accuracy.atFrame = [](const Demo& run, const Eigen::Matrix3Xd* reference) {
+    const double mine = std::sqrt(run.particles().positions().colwise().squaredNorm().mean());
+    const double theirs = std::sqrt(reference->colwise().squaredNorm().mean());
+    return std::abs(mine - theirs) / theirs;
   };
   d.create = [](const Params& p, const Assets& a) { return std::make_unique<FireballDemo>(p, a); };
   return d;

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "demos/drawing.h"
+#include "demos/error_measures.h"
 #include "demos/particle_demo.h"
 #include "sim/forces.h"
 
@@ -53,11 +54,30 @@ class FireworksDemo : public ParticleDemo {
     sim_.forces().add<sim::Weight>(Eigen::Vector3d(0, -g_, 0));
   }
 
+  // The fountain's height, which the camera frames: the apex rise^2 / 2g of the fastest
+  // spark, or where its life ends.
+  float height() const {
+    const float top = float(rise_ * rise_ / (2 * std::max(g_, 1e-3)));
+    return std::clamp(std::min(top, float(rise_ / fade_)), 10.0f, 1000.0f);
+  }
+
+  // Every spark against its exact path since its birth, x = v0 t - g t^2 / 2 from the
+  // crater: the largest miss over the fountain's height.
+  double ballisticError() const {
+    const auto& ps = particles();
+    double worst = 0;
+    for (int i = 0; i < ps.size(); ++i) {
+      const double age = time() - bornAt_[size_t(i)];
+      const Eigen::Vector3d exact =
+          bornVelocity_[size_t(i)] * age - Eigen::Vector3d(0, 0.5 * g_ * age * age, 0);
+      worst = std::max(worst, (ps.position(i) - exact).norm());
+    }
+    return worst / height();
+  }
+
   void draw(DrawContext& c) const override {
     auto& r = c.renderer;
-    // The highest a spark can go: the apex rise^2 / 2g, or where its life ends.
-    const float top = float(rise_ * rise_ / (2 * std::max(g_, 1e-3)));
-    const float height = std::clamp(std::min(top, float(rise_ / fade_)), 10.0f, 1000.0f);
+    const float height = this->height();
     const float azimuth = 30 + 5 * float(time());
     render::Light light;  // low and from the camera's side, so the cone's flanks shade
     const float side = (azimuth + 75) * 3.14159265f / 180;
@@ -108,6 +128,10 @@ class FireworksDemo : public ParticleDemo {
     ps.setPosition(i, Eigen::Vector3d::Zero());
     ps.setVelocity(i, {double(vx), double(vy), double(vz)});
     ps.setLifetime(i, std::uniform_real_distribution<double>(0, 1)(rng_));
+    bornAt_.resize(size_t(ps.size()));
+    bornVelocity_.resize(size_t(ps.size()));
+    bornAt_[size_t(i)] = time();
+    bornVelocity_[size_t(i)] = ps.velocity(i);
   }
 
   static render::Color lifeColour(float life) {
@@ -124,6 +148,8 @@ class FireworksDemo : public ParticleDemo {
   double fade_, g_;
   int spreadXZ_, rise_;
   std::mt19937_64 rng_;
+  std::vector<double> bornAt_;  // each spark's last birth: time and velocity
+  std::vector<Eigen::Vector3d> bornVelocity_;
 };
 
 }  // namespace
@@ -145,8 +171,15 @@ DemoInfo fireworksDemo() {
       real("fade", 0.3, 0.01, 10,
            "lifetime lost per simulated second (thesis: 0.01 per frame; 0.3 = at 30 fps)"),
       integer("seed", 1, 0, 2147483647, "random seed (the same seed gives the same fountain)"),
-      integratorParam(sim::Integrator::Euler),
-      stepParam(1.0 / 60),
+      // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
+      // "fireworks midpoint x1" (`opensim bench demos`).
+      integratorParam(sim::Integrator::Midpoint),
+      stepParam(1.0 / 30),
+  };
+  d.accuracy.what = "max distance of a spark from its exact parabola / the fountain's height";
+  d.accuracy.needsReference = false;
+  d.accuracy.atFrame = [](const Demo& run, const Eigen::Matrix3Xd*) {
+    return static_cast<const FireworksDemo&>(run).ballisticError();
   };
   d.create = [](const Params& p, const Assets&) { return std::make_unique<FireworksDemo>(p); };
   return d;

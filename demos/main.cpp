@@ -7,6 +7,7 @@
 #include "demos/compare_command.h"
 #include "demos/demo.h"
 #include "demos/render_job.h"
+#include "demos/solver_choice.h"
 
 namespace od = opensim::demos;
 
@@ -49,8 +50,27 @@ std::vector<double> parseTimes(const std::string& list) {
   return times;
 }
 
+// --tolerance: each demo's integrator and sub-steps, chosen by the same sweep as
+// `opensim bench demos`, before anything is rendered.
+void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOptions& options,
+                   double tolerance) {
+  const od::Assets assets = od::Assets::locate();
+  for (const od::DemoInfo* d : demos) {
+    const double seconds = options.seconds.value_or(d->defaultSeconds);
+    const auto choice = od::chooseSolver(
+        *d, assets, {tolerance, options.fps, seconds, od::settingsFor(*d, options.settings)});
+    std::printf("%s", od::choiceText(choice).c_str());
+    if (!choice.pick()) {
+      throw od::ParamError("--tolerance " + std::to_string(tolerance) + ": no integrator meets it for " +
+                           d->name + " within 64 sub-steps a frame (" + d->accuracy.what +
+                           "); try a larger tolerance");
+    }
+    options.demoSettings[d->name] = choice.assignments();
+  }
+}
+
 int runRender(const std::vector<std::string>& names, od::RenderOptions options,
-              const std::string& show, const std::string& stills) {
+              const std::string& show, const std::string& stills, double tolerance) {
   if (!show.empty()) options.overlays = od::Overlays::parse(show);
   if (!stills.empty()) options.stillTimes = parseTimes(stills);
   std::vector<const od::DemoInfo*> demos;
@@ -62,6 +82,7 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
     }
   }
   od::checkSettings(demos, options.settings);  // bad input fails before anything is written
+  if (tolerance > 0) chooseSolvers(demos, options, tolerance);
   const auto results = od::renderDemos(demos, options);
   od::writeIndexPage(options.out, results);
   int failures = 0;
@@ -118,10 +139,15 @@ int main(int argc, char** argv) {
   bool noVideo = false;
   render->add_flag("--no-video", noVideo, "Write PNGs only");
   render->add_option("--shaders", options.shaders, "Shader folder (default: located)");
+  double tolerance = 0;
+  render->add_option("--tolerance", tolerance,
+                     "Choose each demo's integrator and sub-steps: the cheapest whose error "
+                     "(the demo's own measure, see opensim bench demos) stays under this")
+      ->check(CLI::PositiveNumber);
   render->callback([&] {
     if (seconds > 0) options.seconds = seconds;
     options.video = !noVideo;
-    exitCode = runRender(names, options, show, stills);
+    exitCode = runRender(names, options, show, stills, tolerance);
   });
 
   od::addCompareCommand(app, [&](int code) { exitCode = code; });

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "demos/drawing.h"
+#include "demos/error_measures.h"
 #include "demos/particle_demo.h"
 #include "sim/forces.h"
 
@@ -69,6 +70,7 @@ class PlanetsDemo : public ParticleDemo {
     // calculateElectricForce to the solver by mistake, SPEC 5 item 5.)
     sim_.forces().add<sim::PairwiseGravitation>(p.real("G"));
     describeOrbit(p.real("G"));
+    initialEnergy_ = sim_.kineticEnergy() + sim_.potentialEnergy();
     std::mt19937 rng(7);  // the star field is decoration: a fixed seed
     std::normal_distribution<float> gauss;
     for (auto& s : stars_)
@@ -79,6 +81,13 @@ class PlanetsDemo : public ParticleDemo {
   void step(double frameSeconds) override {
     ParticleDemo::step(frameSeconds);
     record();
+  }
+
+  // |E - E0| / |E0| until the planet falls in (the merge then takes the energy away).
+  double energyDrift() const {
+    if (merged_) return 0;
+    const double e = sim_.kineticEnergy() + sim_.potentialEnergy();
+    return std::abs(e - initialEnergy_) / std::max(std::abs(initialEnergy_), 1e-300);
   }
 
   void draw(DrawContext& c) const override {
@@ -207,6 +216,7 @@ class PlanetsDemo : public ParticleDemo {
   }
 
   double impactDistance_;
+  double initialEnergy_ = 0;
   bool merged_ = false;
   double mergeTime_ = 0;
   bool bound_ = true;
@@ -238,8 +248,17 @@ DemoInfo planetsDemo() {
            "start speed of the planet, along -z: below ~4.5 bound (ellipse), small: falls "
            "onto the sun, above ~4.5 escapes (for the default masses and distance)"),
       real("impact", 1, 0.05, 5, "radius of the sun: a planet that comes closer falls in"),
-      integratorParam(sim::Integrator::RK4),
-      stepParam(0.005),
+      // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
+      // "planets velocity-verlet x1" (`opensim bench demos`).
+      integratorParam(sim::Integrator::VelocityVerlet),
+      stepParam(1.0 / 30),
+  };
+  // Error: the two-body energy, which the exact motion keeps (an orbit that drifts in energy
+  // drifts in size and period).
+  d.accuracy.what = "energy drift |E - E0| / |E0|";
+  d.accuracy.needsReference = false;
+  d.accuracy.atFrame = [](const Demo& run, const Eigen::Matrix3Xd*) {
+    return static_cast<const PlanetsDemo&>(run).energyDrift();
   };
   d.create = [](const Params& p, const Assets&) { return std::make_unique<PlanetsDemo>(p); };
   return d;

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "demos/drawing.h"
+#include "demos/error_measures.h"
 #include "demos/field_drawing.h"
 #include "demos/particle_demo.h"
 #include "io/mesh_io.h"
@@ -19,7 +20,7 @@ namespace {
 class ReconstructionDemo : public ParticleDemo {
  public:
   ReconstructionDemo(const Params& p, const Assets& assets)
-      : ParticleDemo(p), timelapse_(p.real("timelapse")) {
+      : ParticleDemo(p), timelapse_(p.real("timelapse")), radius_(p.real("radius")) {
     // Import::ASEFileToMesh("./Meshes/cube.ase", mesh): a cube of edge 100 ...
     mesh_ = io::loadMesh(assets.file("meshes/cube.ase"));
     // ... scaled by 0.4 (matrix.set(0.4, ...); mesh *= matrix): edge 40.
@@ -36,7 +37,8 @@ class ReconstructionDemo : public ParticleDemo {
     // cell (i, j, k) holds (C - Cijk).normalize() * ((C - Cijk).modul() - r) * 0.02, with C
     // the grid's centre and r a quarter of its side (50).
     sim::VectorField grid({-100, -100, -100}, {2, 2, 2}, {100, 100, 100});
-    const Eigen::Vector3d centre = grid.centre();
+    centre_ = grid.centre();
+    const Eigen::Vector3d centre = centre_;
     field_ = &sim_.forces()
                   .add<sim::VoxelFieldForce>(sim::sphereSurfaceField(
                       std::move(grid), centre, p.real("radius"), p.real("gain")))
@@ -53,6 +55,13 @@ class ReconstructionDemo : public ParticleDemo {
     char buf[64];
     std::snprintf(buf, sizeof buf, ", time-lapse x%g", timelapse_);
     return ParticleDemo::solverLabel() + buf;
+  }
+
+  // |mean distance of the vertices from the centre - r| / r: how near the sphere the mesh is.
+  double radiusError() const {
+    const auto& x = particles().positions();
+    const double mean = (x.colwise() - centre_).colwise().norm().mean();
+    return std::abs(mean - radius_) / radius_;
   }
 
   void draw(DrawContext& c) const override {
@@ -80,7 +89,8 @@ class ReconstructionDemo : public ParticleDemo {
   }
 
  private:
-  double timelapse_;
+  double timelapse_, radius_;
+  Eigen::Vector3d centre_;
   sim::Mesh mesh_;
   sim::SpringList springs_;
   const sim::VectorField* field_ = nullptr;
@@ -106,8 +116,18 @@ DemoInfo reconstructionDemo() {
       real("mass", 1, 0.001, 1000, "mass of every particle"),
       real("scale", 0.4, 0.05, 1.1, "scale of the 100-unit cube mesh (0.4: edge 40)"),
       real("timelapse", 6, 0.1, 100, "simulated seconds shown per video second"),
-      integratorParam(sim::Integrator::RK4),
-      stepParam(0.1),
+      // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
+      // "reconstruction euler x1" (`opensim bench demos`).
+      integratorParam(sim::Integrator::Euler),
+      stepParam(0.2),
+  };
+  // Error: the issue's own test, the mean radius at the end within 1% of r.
+  d.accuracy.what = "|mean radius at the end - r| / r";
+  d.accuracy.tolerance = 1e-2;
+  d.accuracy.needsReference = false;
+  d.accuracy.finalFrameOnly = true;
+  d.accuracy.atFrame = [](const Demo& run, const Eigen::Matrix3Xd*) {
+    return static_cast<const ReconstructionDemo&>(run).radiusError();
   };
   d.create = [](const Params& p, const Assets& a) {
     return std::make_unique<ReconstructionDemo>(p, a);

@@ -29,7 +29,10 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
                      const Assets& assets, Progress& progress) {
   DemoResult result{info.name, 0, 0, {}, {}, {}};
   const auto started = Clock::now();
-  auto demo = info.make(settingsFor(info, opt.settings), assets);
+  auto settings = settingsFor(info, opt.settings);
+  if (const auto chosen = opt.demoSettings.find(info.name); chosen != opt.demoSettings.end())
+    settings.insert(settings.end(), chosen->second.begin(), chosen->second.end());
+  auto demo = info.make(settings, assets);
 
   const double seconds = opt.seconds.value_or(info.defaultSeconds);
   const int frames = frameCount(seconds, opt.fps);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,8 @@ struct RenderOptions {
   int width = 1280, height = 720, fps = 30, samples = 4;
   std::optional<double> seconds;     // default: the demo's own
   std::vector<std::string> settings;  // --set key=value
+  // Per demo, appended to its --set values: the solver --tolerance chose.
+  std::map<std::string, std::vector<std::string>> demoSettings;
   std::optional<Overlays> overlays;  // default: the demo's own
   std::optional<std::vector<double>> stillTimes;  // default: the demo's own
   bool everyFrame = false;                        // a PNG for every frame

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "demos/drawing.h"
+#include "demos/error_measures.h"
 #include "demos/particle_demo.h"
 #include "sim/forces.h"
 
@@ -81,11 +82,14 @@ class RopeDemo : public ParticleDemo {
         (n - 1) * p.real("rest") + p.real("mass") * p.real("g") / p.real("ks") * (n - 1) * n / 2.0;
   }
 
+  // The rope's longest extent: laid out at the start, or hanging at the end.
+  double reach() const { return std::max(hangingLength_, (particles().size() - 1) * spacing_); }
+
   void draw(DrawContext& c) const override {
     auto& r = c.renderer;
     const auto& ps = particles();
     const render::Vec3f top = ps.position(0).cast<float>();
-    const float reach = float(std::max(hangingLength_, (ps.size() - 1) * spacing_));
+    const float reach = float(this->reach());
     // Side view of the swing (the yz plane), turning slowly with simulated time.
     const float azimuth = 55 + 12 * std::sin(0.15f * float(time()));
     const render::Vec3f target = top + render::Vec3f(0, -0.42f * reach, 0);
@@ -138,9 +142,14 @@ DemoInfo ropeDemo() {
       real("mass", 1, 1e-3, 1e3, "mass of every particle"),
       real("g", 9, 0, 100, "gravity (downwards; the thesis uses 9)"),
       real("drag", 0, 0, 100, "air drag k in f = -k v (0 in the thesis)"),
-      integratorParam(sim::Integrator::RK4),
-      stepParam(0.01),
+      // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
+      // "rope velocity-verlet x1" (`opensim bench demos`).
+      integratorParam(sim::Integrator::VelocityVerlet),
+      stepParam(1.0 / 30),
   };
+  d.accuracy = deviationFromReference("the rope's length", [](const Demo& run) {
+    return static_cast<const RopeDemo&>(run).reach();
+  });
   d.create = [](const Params& p, const Assets&) { return std::make_unique<RopeDemo>(p); };
   return d;
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "demos/drawing.h"
+#include "demos/error_measures.h"
 #include "demos/particle_demo.h"
 #include "io/mesh_io.h"
 #include "sim/forces.h"
@@ -31,6 +32,7 @@ class WaterDemo : public ParticleDemo {
     // ss.createFromMesh(mesh, SPRINGSYSTEM_USE_MESH_SIZE, 10, 0); mesh.assignToParticleSystem(ss)
     auto& ps = sim_.particles();
     sim::addParticlesFromMesh(ps, mesh_, p.real("mass"));
+    side_ = (ps.positions().rowwise().maxCoeff() - ps.positions().rowwise().minCoeff()).maxCoeff();
     springs_ =
         sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"), p.real("kd"));
     sim_.forces().add<sim::SpringForce>(springs_);
@@ -52,6 +54,9 @@ class WaterDemo : public ParticleDemo {
     x.y() = p.real("pull");
     ps.setPosition(pulled, x);
   }
+
+  // The grid's side, as loaded: what the camera frames.
+  double side() const { return side_; }
 
   void draw(DrawContext& c) const override {
     auto& r = c.renderer;
@@ -124,6 +129,7 @@ class WaterDemo : public ParticleDemo {
 
   static constexpr float kPoolDepth = 150.0f / 8;  // square tiles
   sim::Mesh mesh_;
+  double side_ = 1;
   sim::SpringList springs_;
 };
 
@@ -144,9 +150,14 @@ DemoInfo waterDemo() {
       real("mass", 1, 0.001, 1000, "mass of every particle"),
       real("pull", 30, -100, 100, "height y the pulled particle starts at"),
       integer("particle", 135, 17, 238, "index of the pulled particle (16*row + col)"),
-      integratorParam(sim::Integrator::RK4),
-      stepParam(1.0 / 60),
+      // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
+      // "water dopri5 x1" (`opensim bench demos`).
+      integratorParam(sim::Integrator::Dopri5),
+      stepParam(1.0 / 30),
   };
+  d.accuracy = deviationFromReference("the grid's side", [](const Demo& run) {
+    return static_cast<const WaterDemo&>(run).side();
+  });
   d.create = [](const Params& p, const Assets& a) { return std::make_unique<WaterDemo>(p, a); };
   return d;
 }

@@ -15,7 +15,12 @@ namespace {
 constexpr double kFrame = 1.0 / 30;
 
 std::unique_ptr<Demo> makeCharges(const std::vector<std::string>& settings = {}) {
-  return findDemo("charges").make(settings, Assets::locate());
+  // These tests check the physics with bounds derived from RK4 at dt 0.005 (the thesis's
+  // solver); the demo's default is the cheaper one docs/accuracy/demos.md chose, tested in
+  // solver_choice_test.cpp. Later settings override these.
+  std::vector<std::string> all{"integrator=rk4", "dt=0.005"};
+  all.insert(all.end(), settings.begin(), settings.end());
+  return findDemo("charges").make(all, Assets::locate());
 }
 
 // Net Coulomb force (per C q^2) on the right inner charge at x, its mirror image at -x and

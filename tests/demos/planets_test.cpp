@@ -17,7 +17,12 @@ constexpr double kFrame = 1.0 / 30, kPi = std::numbers::pi;
 constexpr double kMu = 1.0 * (100 + 1), kStart = 10;  // G (m1 + m2), start distance
 
 std::unique_ptr<Demo> makePlanets(const std::vector<std::string>& settings) {
-  return findDemo("planets").make(settings, Assets::locate());
+  // These tests check the physics with bounds derived from RK4 at dt 0.005 (the thesis's
+  // solver); the demo's default is the cheaper one docs/accuracy/demos.md chose, tested in
+  // solver_choice_test.cpp. Later settings override these.
+  std::vector<std::string> all{"integrator=rk4", "dt=0.005"};
+  all.insert(all.end(), settings.begin(), settings.end());
+  return findDemo("planets").make(all, Assets::locate());
 }
 
 const sim::Simulation& simOf(const Demo& d) {

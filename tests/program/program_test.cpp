@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
 #include "demos/demo.h"
 #include "render/image/image.h"
+#include "sim/integrator.h"
 #include "tests/render/video_decode.h"
 
 namespace fs = std::filesystem;
@@ -127,6 +129,40 @@ TEST(Program, BadValueNamesTheParameterAndItsRange) {
     EXPECT_NE(r.output.find(p.rangeText()), std::string::npos) << r.output;
   }
   EXPECT_FALSE(fs::exists(freshFolder("badvalue") / d.name)) << "nothing rendered on bad input";
+}
+
+TEST(Program, ToleranceChoosesTheSolverAndTheVideoShowsIt) {
+  const fs::path out = freshFolder("tolerance");
+  const ProgramRun r = run("render rope --tolerance 1e-5 --seconds 1 --width 96 --height 54 "
+                           "--stills 0.5 --out " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  // The sweep's table and its pick ("method substeps dt error cost seconds <- chosen"), then
+  // the render with it.
+  const auto chosen = r.output.find("<- chosen");
+  ASSERT_NE(chosen, std::string::npos) << r.output;
+  std::istringstream line(r.output.substr(r.output.rfind('\n', chosen) + 1));
+  std::string method;
+  int substeps = 0;
+  double dt = 0, error = 1;
+  line >> method >> substeps >> dt >> error;
+  EXPECT_NO_THROW(opensim::sim::parseIntegrator(method)) << r.output;
+  EXPECT_GE(substeps, 1) << r.output;
+  EXPECT_LE(error, 1e-5) << r.output;
+  EXPECT_TRUE(fs::exists(out / "rope" / "rope.mp4")) << r.output;
+}
+
+TEST(Program, ToleranceRefusesAChosenSettingAndAnImpossibleTolerance) {
+  const fs::path out = freshFolder("tolerance_bad");
+  ProgramRun r = run("render rope --tolerance 1e-3 --set integrator=rk4 --out " + out.string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("drop --set integrator=rk4"), std::string::npos) << r.output;
+  r = run("render collision --tolerance 1e-9 --seconds 2 --out " + out.string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("no integrator meets it for collision"), std::string::npos) << r.output;
+  r = run("render rope --tolerance -1 --out " + out.string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_FALSE(fs::exists(out / "rope")) << "nothing rendered on bad input";
+  EXPECT_FALSE(fs::exists(out / "collision")) << "nothing rendered on bad input";
 }
 
 TEST(Program, MissingAssetNamesTheFileAndTheRegenerateCommandAndKeepsEarlierOutput) {

@@ -1,0 +1,37 @@
+#include "demos/error_measures.h"
+
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "demos/particle_demo.h"
+
+namespace opensim::demos {
+
+const sim::Simulation& simulationOf(const Demo& demo, const char* who) {
+  const auto* particleDemo = dynamic_cast<const ParticleDemo*>(&demo);
+  if (!particleDemo) throw std::logic_error(std::string(who) + " needs a ParticleDemo");
+  return particleDemo->simulation();
+}
+
+ErrorMeasure deviationFromReference(const std::string& sizeName, SceneSize size,
+                                    double tolerance) {
+  ErrorMeasure m;
+  m.what = "max particle distance from the reference / " + sizeName;
+  m.tolerance = tolerance;
+  m.atFrame = [size = std::move(size)](const Demo& run, const Eigen::Matrix3Xd* reference) {
+    const auto& x = run.particles().positions();
+    // A scene whose particle count depends on the step has no particle-by-particle match.
+    if (x.cols() != reference->cols()) return std::numeric_limits<double>::infinity();
+    return x.cols() == 0 ? 0.0 : (x - *reference).colwise().norm().maxCoeff() / size(run);
+  };
+  return m;
+}
+
+ErrorMeasure deviationFromReference(const std::string& sizeName, double size, double tolerance) {
+  char name[128];
+  std::snprintf(name, sizeof name, "%s (%g)", sizeName.c_str(), size);
+  return deviationFromReference(name, [size](const Demo&) { return size; }, tolerance);
+}
+
+}  // namespace opensim::demos

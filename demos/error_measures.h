@@ -1,0 +1,30 @@
+// The error measures demos state for choosing their solver (demo.h's ErrorMeasure). Most
+// demos are deterministic scenes whose error is how far their particles stray from a far
+// finer run of the same scene; a few have a measure of their own (the planets' energy, the
+// fountain's exact ballistic paths, the reconstruction's radius), written in their files.
+#pragma once
+
+#include "demos/demo.h"
+
+namespace opensim::sim {
+class Simulation;
+}
+
+namespace opensim::demos {
+
+// The size of the scene a demo frames (so an error of 1e-3 of it is under a pixel at 720p).
+using SceneSize = std::function<double(const Demo&)>;
+
+// max over the particles of |x_run - x_reference| / size(run); `sizeName` says what the size
+// is, e.g. "the rope's length".
+ErrorMeasure deviationFromReference(const std::string& sizeName, SceneSize size,
+                                    double tolerance = 1e-3);
+// The same measure for a scene whose size is fixed.
+ErrorMeasure deviationFromReference(const std::string& sizeName, double size,
+                                    double tolerance = 1e-3);
+
+// The simulation behind a demo (every demo is a ParticleDemo); throws std::logic_error naming
+// what needed it otherwise.
+const sim::Simulation& simulationOf(const Demo& demo, const char* who);
+
+}  // namespace opensim::demos

@@ -1,0 +1,242 @@
+#include "demos/solver_choice.h"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "analysis/files.h"
+#include "demos/error_measures.h"
+#include "demos/frame_source.h"
+#include "demos/particle_demo.h"
+
+namespace opensim::demos {
+namespace {
+
+constexpr std::array<int, 12> kLadder{1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64};
+// A run whose error passes this has left the scene: stop it there.
+constexpr double kStrayed = 1.0;
+
+std::string stepText(double dt) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", dt);
+  return buf;
+}
+
+std::vector<std::string> withSolver(std::vector<std::string> settings, sim::Integrator method,
+                                    double dt) {
+  settings.push_back("integrator=" + std::string(sim::name(method)));
+  settings.push_back("dt=" + stepText(dt));
+  return settings;
+}
+
+long long costOf(const sim::Simulation& sim) {
+  const auto& s = sim.solver().stats();
+  return s.evaluations + s.jacobians + s.linearIterations;
+}
+
+// The reference: every frame's particle positions.
+std::vector<Eigen::Matrix3Xd> referenceFrames(const DemoInfo& info, const Assets& assets,
+                                              const ChoiceRequest& r, int frames,
+                                              double simulatedFrame) {
+  const double dt = simulatedFrame / kReferenceSubsteps;
+  auto demo = info.make(withSolver(r.settings, sim::Integrator::RK4, dt), assets);
+  std::vector<Eigen::Matrix3Xd> out;
+  out.reserve(size_t(frames));
+  out.push_back(demo->particles().positions());
+  for (int f = 1; f < frames; ++f) {
+    demo->step(1.0 / r.fps);
+    out.push_back(demo->particles().positions());
+  }
+  return out;
+}
+
+SolverTrial runTrial(const DemoInfo& info, const Assets& assets, const ChoiceRequest& r,
+                     int frames, double simulatedFrame, sim::Integrator method, int substeps,
+                     const std::vector<Eigen::Matrix3Xd>& reference) {
+  SolverTrial t;
+  t.method = method;
+  t.substeps = substeps;
+  t.dt = simulatedFrame / substeps;
+  const ErrorMeasure& measure = info.accuracy;
+  const auto start = std::chrono::steady_clock::now();
+  std::unique_ptr<Demo> demo;
+  try {
+    demo = info.make(withSolver(r.settings, method, t.dt), assets);
+    double worst = 0;
+    for (int f = 1; f < frames; ++f) {
+      demo->step(1.0 / r.fps);
+      if (measure.finalFrameOnly && f + 1 < frames) continue;
+      const double e = measure.atFrame(*demo, measure.needsReference ? &reference[size_t(f)] : nullptr);
+      if (!(e <= kStrayed)) {  // NaN too
+        t.note = "left the scene at t = " + stepText(demo->time()) + " s";
+        break;
+      }
+      worst = std::max(worst, e);
+    }
+    if (t.note.empty()) {
+      t.stable = true;
+      t.error = worst;
+    }
+  } catch (const sim::SimulationError& e) {
+    t.note = e.what();
+  }
+  if (demo) t.cost = costOf(simulationOf(*demo, "chooseSolver"));
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return t;
+}
+
+}  // namespace
+
+std::span<const int> substepLadder() { return kLadder; }
+
+std::vector<std::string> SolverChoice::assignments() const {
+  const SolverTrial* t = pick();
+  return t ? withSolver({}, t->method, t->dt) : std::vector<std::string>{};
+}
+
+SolverChoice chooseSolver(const DemoInfo& info, const Assets& assets, const ChoiceRequest& r) {
+  if (!(r.tolerance > 0) || !std::isfinite(r.tolerance))
+    throw ParamError("--tolerance: expected a number > 0, got " + stepText(r.tolerance));
+  for (const auto& s : r.settings) {
+    const std::string key = s.substr(0, s.find('='));
+    if (key == "integrator" || key == "dt")
+      throw ParamError("--tolerance chooses " + info.name +
+                       "'s integrator and dt itself: drop --set " + s);
+  }
+  if (!info.accuracy.atFrame) throw std::logic_error(info.name + " states no error measure");
+  SolverChoice c;
+  c.demo = info.name;
+  c.measure = info.accuracy.what;
+  c.request = r;
+  const int frames = frameCount(r.seconds, r.fps);
+
+  // Which methods apply, from the scene itself (implicit Euler needs forces it can linearise),
+  // and how much simulated time a frame holds (a time-lapse demo steps more than 1 / fps).
+  const auto probe = info.make(r.settings, assets);
+  const auto& scene = simulationOf(*probe, "chooseSolver");
+  const auto methods = sim::applicableIntegrators(scene.forces(), scene.particles().size());
+  probe->step(1.0 / r.fps);
+  const double simulatedFrame = probe->time();
+
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Eigen::Matrix3Xd> reference;
+  if (info.accuracy.needsReference)
+    reference = referenceFrames(info, assets, r, frames, simulatedFrame);
+  c.referenceSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  long long best = std::numeric_limits<long long>::max();
+  for (sim::Integrator method : methods) {
+    const SolverTrial* previous = nullptr;
+    for (int k : kLadder) {
+      // Cost grows with the sub-steps: skip steps that cannot beat the best so far.
+      if (previous && previous->cost / previous->substeps * k >= best) break;
+      c.trials.push_back(runTrial(info, assets, r, frames, simulatedFrame, method, k, reference));
+      const SolverTrial& t = c.trials.back();
+      previous = &t;
+      if (!t.meets(r.tolerance)) continue;
+      // At equal cost the smaller error wins (then the earlier, simpler method).
+      if (t.cost < best || (t.cost == best && t.error < c.trials[*c.chosen].error)) {
+        best = t.cost;
+        c.chosen = c.trials.size() - 1;
+      }
+      break;
+    }
+  }
+  return c;
+}
+
+std::string choiceText(const SolverChoice& c) {
+  std::ostringstream out;
+  char line[200];
+  std::snprintf(line, sizeof line, "%s: %s <= %g over %g s at %d fps (reference %.1f s)\n",
+                c.demo.c_str(), c.measure.c_str(), c.request.tolerance, c.request.seconds,
+                c.request.fps, c.referenceSeconds);
+  out << line;
+  std::snprintf(line, sizeof line, "  %-17s %9s %10s %11s %12s %8s\n", "INTEGRATOR", "SUBSTEPS",
+                "DT", "ERROR", "COST", "SECONDS");
+  out << line;
+  for (size_t i = 0; i < c.trials.size(); ++i) {
+    const auto& t = c.trials[i];
+    char error[32];
+    if (t.stable) std::snprintf(error, sizeof error, "%.3g", t.error);
+    else std::snprintf(error, sizeof error, "unstable");
+    std::snprintf(line, sizeof line, "  %-17s %9d %10.4g %11s %12lld %8.3f%s\n",
+                  std::string(sim::name(t.method)).c_str(), t.substeps, t.dt, error, t.cost,
+                  t.seconds, c.chosen == i ? "  <- chosen" : "");
+    out << line;
+  }
+  if (!c.chosen) out << "  no trial meets the tolerance\n";
+  return out.str();
+}
+
+// Markdown table cells cannot hold a bare '|' (the measures write |E - E0|).
+static std::string cell(const std::string& text) {
+  std::string out;
+  for (char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  return out;
+}
+
+std::string choicesMarkdown(std::span<const SolverChoice> choices, const std::string& command) {
+  std::ostringstream out;
+  out << "# Each demo's solver, chosen by measurement\n\n"
+      << "Regenerate with `" << command << "`.\n\n"
+      << "Every integrator that applies to a demo runs over the demo's default length at 30 "
+         "frames a second, at 1, 2, 3, 4, 6, 8, ... sub-steps a frame, scored with the demo's "
+         "own error measure (stated in its file). A method stops at its first step that meets "
+         "the tolerance, or before a step that would cost more than the best so far. Cost is "
+         "force evaluations over the run (implicit Euler adds its Jacobians and CG "
+         "iterations). The reference is RK4 at "
+      << kReferenceSubsteps
+      << " sub-steps a frame. The chosen row is each demo's default; its file cites the row.\n";
+  out << "\n| demo | error measure | tolerance | chosen | error | cost |\n"
+      << "|---|---|---:|---|---:|---:|\n";
+  for (const auto& c : choices) {
+    const SolverTrial* t = c.pick();
+    out << "| " << c.demo << " | " << cell(c.measure) << " | " << c.request.tolerance << " | ";
+    if (t) {
+      out << sim::name(t->method) << " x" << t->substeps << " (dt " << analysis::number(t->dt, "%.4g")
+          << ") | " << analysis::number(t->error) << " | " << t->cost << " |\n";
+    } else {
+      out << "none meets it | | |\n";
+    }
+  }
+  for (const auto& c : choices) {
+    out << "\n## " << c.demo << "\n\n"
+        << "Error: " << c.measure << ", tolerance " << c.request.tolerance << ", over "
+        << c.request.seconds << " s.\n\n"
+        << "| row | integrator | sub-steps | dt (s) | error | cost | ms | |\n"
+        << "|---|---|---:|---:|---:|---:|---:|---|\n";
+    for (size_t i = 0; i < c.trials.size(); ++i) {
+      const auto& t = c.trials[i];
+      char row[256];
+      std::snprintf(row, sizeof row, "| %s %s x%d | %s | %d | %.6g | %s | %lld | %.1f | %s |\n",
+                    c.demo.c_str(), std::string(sim::name(t.method)).c_str(), t.substeps,
+                    std::string(sim::name(t.method)).c_str(), t.substeps, t.dt,
+                    t.stable ? analysis::number(t.error).c_str() : "unstable", t.cost,
+                    1e3 * t.seconds, c.chosen == i ? "**chosen**" : (t.meets(c.request.tolerance) ? "meets" : ""));
+      out << row;
+    }
+    if (!c.chosen) out << "\nNo trial meets the tolerance.\n";
+  }
+  return out.str();
+}
+
+std::string choicesCsv(std::span<const SolverChoice> choices) {
+  std::ostringstream out;
+  out << "demo,integrator,substeps,dt,error,cost,seconds,stable,meets,chosen,tolerance\n";
+  for (const auto& c : choices) {
+    for (size_t i = 0; i < c.trials.size(); ++i) {
+      const auto& t = c.trials[i];
+      out << c.demo << ',' << sim::name(t.method) << ',' << t.substeps << ',' << stepText(t.dt)
+          << ',' << (t.stable ? stepText(t.error) : "inf") << ',' << t.cost << ',' << t.seconds
+          << ',' << t.stable << ',' << t.meets(c.request.tolerance) << ',' << (c.chosen == i)
+          << ',' << c.request.tolerance << '\n';
+    }
+  }
+  return out.str();
+}
+
+}  // namespace opensim::demos

@@ -1,0 +1,70 @@
+// A demo's solver, chosen by measurement (issue 6): every integrator that applies to the
+// scene, at 1, 2, 3, 4, 6, 8, ... sub-steps a frame, runs over the demo's length and is scored
+// with the demo's own ErrorMeasure (demo.h); the cheapest that meets the tolerance wins.
+// Cost is counted in force evaluations (plus implicit Euler's Jacobians and conjugate-gradient
+// iterations, each about one evaluation of a spring force), so the choice is the same on
+// every machine; wall time is recorded beside it. `opensim bench demos` writes every demo's
+// table to docs/accuracy/demos.md; `opensim render --tolerance X` runs the same choice.
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "demos/demo.h"
+#include "sim/integrator.h"
+
+namespace opensim::demos {
+
+// RK4 at this many sub-steps a frame is the reference run (4x the finest of the ladder).
+inline constexpr int kReferenceSubsteps = 256;
+// Sub-steps a frame that are tried, coarse to fine.
+std::span<const int> substepLadder();
+
+struct SolverTrial {
+  sim::Integrator method = sim::Integrator::RK4;
+  int substeps = 1;  // per frame: dt = 1 / (fps * substeps)
+  double dt = 0;
+  double error = std::numeric_limits<double>::infinity();
+  long long cost = 0;  // force-evaluation equivalents over the run
+  double seconds = 0;  // wall time of the run
+  bool stable = false;
+  std::string note;  // why it is not stable
+  bool meets(double tolerance) const { return stable && error <= tolerance; }
+};
+
+struct ChoiceRequest {
+  double tolerance = 1e-3;
+  int fps = 30;
+  double seconds = 10;
+  std::vector<std::string> settings;  // the demo's other --set values (not integrator or dt)
+};
+
+struct SolverChoice {
+  std::string demo, measure;
+  ChoiceRequest request;
+  // Method by method (sim::allIntegrators order), coarse to fine. A method stops at the first
+  // step that meets the tolerance, or before a step that would cost more than the best so far.
+  std::vector<SolverTrial> trials;
+  std::optional<size_t> chosen;  // into trials; none when no trial meets the tolerance
+  double referenceSeconds = 0;
+
+  const SolverTrial* pick() const { return chosen ? &trials[*chosen] : nullptr; }
+  // "integrator=<name>", "dt=<step>": the assignments that select the pick.
+  std::vector<std::string> assignments() const;
+};
+
+// Runs the sweep. Throws ParamError when request.settings set integrator or dt (the choice is
+// the tolerance's to make), a setting is invalid, or the tolerance is not > 0.
+SolverChoice chooseSolver(const DemoInfo& demo, const Assets& assets, const ChoiceRequest& request);
+
+// A fixed-width table of the trials and the pick, for the terminal.
+std::string choiceText(const SolverChoice& choice);
+// The report: one Markdown section per demo (rows numbered "<demo>/<n>" so demo files can
+// cite them), and the same rows as CSV.
+std::string choicesMarkdown(std::span<const SolverChoice> choices, const std::string& command);
+std::string choicesCsv(std::span<const SolverChoice> choices);
+
+}  // namespace opensim::demos

@@ -1,0 +1,115 @@
+// Each demo's default solver is the one the measurement picks (issue 6): the cheapest
+// integrator and sub-steps in `opensim bench demos`'s sweep that keep the demo's own error
+// under its stated tolerance. Changing a demo's physics, measure or tolerance without
+// re-choosing its default fails here (regenerate with `opensim bench demos`).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "demos/solver_choice.h"
+#include "sim/integrator.h"
+
+namespace opensim::demos {
+namespace {
+
+const ParamSpec& param(const DemoInfo& d, const std::string& key) {
+  for (const auto& p : d.params)
+    if (p.key == key) return p;
+  throw std::logic_error(d.name + " has no parameter " + key);
+}
+
+SolverChoice chooseAtDefaults(const DemoInfo& d, double tolerance) {
+  return chooseSolver(d, Assets::locate(), {tolerance, 30, d.defaultSeconds, {}});
+}
+
+class DemoSolver : public testing::TestWithParam<std::string> {};
+
+TEST_P(DemoSolver, DefaultIsTheCheapestThatMeetsTheStatedTolerance) {
+  const DemoInfo& d = findDemo(GetParam());
+  const SolverChoice c = chooseAtDefaults(d, d.accuracy.tolerance);
+  ASSERT_NE(c.pick(), nullptr) << choiceText(c);
+  const SolverTrial& t = *c.pick();
+  EXPECT_LE(t.error, d.accuracy.tolerance);
+  EXPECT_EQ(sim::name(t.method), param(d, "integrator").choices.front()) << choiceText(c);
+  const double dt = param(d, "dt").defaultValue;
+  EXPECT_NEAR(t.dt, dt, 1e-12 * dt) << choiceText(c);
+  // Nothing cheaper in the sweep meets the tolerance.
+  for (const SolverTrial& other : c.trials) {
+    if (other.cost < t.cost) {
+      EXPECT_FALSE(other.meets(d.accuracy.tolerance)) << choiceText(c);
+    }
+  }
+}
+
+std::vector<std::string> demoNames() {
+  std::vector<std::string> names;
+  for (const auto& d : registry()) names.push_back(d.name);
+  return names;
+}
+INSTANTIATE_TEST_SUITE_P(EveryDemo, DemoSolver, testing::ValuesIn(demoNames()),
+                         [](const auto& test) { return test.param; });
+
+TEST(SolverChoice, AStricterToleranceNeverCostsLess) {
+  const DemoInfo& d = findDemo("rope");
+  long long previous = 0;
+  for (double tolerance : {1e-2, 1e-3, 1e-4, 1e-5}) {
+    const SolverChoice c = chooseAtDefaults(d, tolerance);
+    ASSERT_NE(c.pick(), nullptr) << choiceText(c);
+    EXPECT_GE(c.pick()->cost, previous) << "tolerance " << tolerance << "\n" << choiceText(c);
+    EXPECT_LE(c.pick()->error, tolerance);
+    previous = c.pick()->cost;
+  }
+}
+
+TEST(SolverChoice, ErrorsShrinkWithTheStepAtTheMethodsOrder) {
+  // Euler on the charges: halving the step from 32 to 64 sub-steps halves the error (order 1);
+  // the measured errors must show it, or the measure is not measuring the solver.
+  const DemoInfo& d = findDemo("charges");
+  const SolverChoice c = chooseAtDefaults(d, 1e-12);  // nothing meets: every step is tried
+  double e32 = 0, e64 = 0;
+  for (const auto& t : c.trials) {
+    if (t.method != sim::Integrator::Euler) continue;
+    if (t.substeps == 32) e32 = t.error;
+    if (t.substeps == 64) e64 = t.error;
+  }
+  ASSERT_GT(e64, 0);
+  EXPECT_NEAR(std::log2(e32 / e64), 1.0, 0.15);
+}
+
+TEST(SolverChoice, TheAssignmentsSelectThePick) {
+  const SolverChoice c = chooseAtDefaults(findDemo("planets"), 1e-6);
+  ASSERT_NE(c.pick(), nullptr);
+  const auto a = c.assignments();
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0], "integrator=" + std::string(sim::name(c.pick()->method)));
+  auto demo = findDemo("planets").make(a, Assets::locate());
+  demo->step(1.0 / 30);  // the pick's sub-steps fit the frame exactly
+  EXPECT_NEAR(demo->time(), 1.0 / 30, 1e-15);
+}
+
+TEST(SolverChoice, RefusesSettingsItMustChooseAndBadTolerances) {
+  const DemoInfo& d = findDemo("rope");
+  for (const char* s : {"integrator=rk4", "dt=0.01"}) {
+    try {
+      chooseSolver(d, Assets::locate(), {1e-3, 30, 1, {s}});
+      ADD_FAILURE() << s << " was accepted";
+    } catch (const ParamError& e) {
+      EXPECT_NE(std::string(e.what()).find(s), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(chooseSolver(d, Assets::locate(), {0.0, 30, 1, {}}), ParamError);
+  EXPECT_THROW(chooseSolver(d, Assets::locate(), {1e-3, 30, 1, {"ks=-1"}}), ParamError);
+}
+
+TEST(SolverChoice, OtherParametersChangeTheChoice) {
+  // A rope 100 times stiffer needs more work for the same error than the thesis's rope.
+  const DemoInfo& d = findDemo("rope");
+  const auto soft = chooseSolver(d, Assets::locate(), {1e-4, 30, 4, {}});
+  const auto stiff = chooseSolver(d, Assets::locate(), {1e-4, 30, 4, {"ks=2000"}});
+  ASSERT_NE(soft.pick(), nullptr);
+  ASSERT_NE(stiff.pick(), nullptr) << choiceText(stiff);
+  EXPECT_GT(stiff.pick()->cost, soft.pick()->cost) << choiceText(soft) << choiceText(stiff);
+}
+
+}  // namespace
+}  // namespace opensim::demos
