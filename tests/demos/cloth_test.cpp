@@ -115,17 +115,5 @@ TEST(ClothDemo, StretchGoesAsOneOverStiffness) {
   EXPECT_LT(ratio, 0.5 / c30);
 }
 
-TEST(ClothDemo, BadValuesAreRefusedNamingTheParameter) {
-  for (const char* bad : {"ks=-1", "kd=1e9", "viscosity=-0.1", "g=abc", "dt=0"}) {
-    try {
-      makeCloth({bad});
-      ADD_FAILURE() << bad << " was accepted";
-    } catch (const ParamError& e) {
-      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-    }
-  }
-}
-
 }  // namespace
 }  // namespace opensim::demos

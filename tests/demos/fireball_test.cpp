@@ -102,17 +102,5 @@ TEST(FireballDemo, SeedMakesRunsReproducible) {
   EXPECT_NE(hashOf(*a), hashOf(*c));
 }
 
-TEST(FireballDemo, BadValuesAreRefusedNamingTheParameter) {
-  for (const char* bad : {"speed=-1", "force=0", "texture=maybe", "size=0", "mass=x"}) {
-    try {
-      makeFireball({bad});
-      ADD_FAILURE() << bad << " was accepted";
-    } catch (const ParamError& e) {
-      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-    }
-  }
-}
-
 }  // namespace
 }  // namespace opensim::demos

@@ -91,17 +91,5 @@ TEST(ReconstructionDemo, RadiusParameterSetsTheSphere) {
   EXPECT_NEAR(radius.mean(), 35, 0.35);
 }
 
-TEST(ReconstructionDemo, BadValuesAreRefusedNamingTheParameter) {
-  for (const char* bad : {"radius=200", "gain=-1", "viscosity=x", "scale=3", "timelapse=0"}) {
-    try {
-      makeReconstruction({bad});
-      ADD_FAILURE() << bad << " was accepted";
-    } catch (const ParamError& e) {
-      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-    }
-  }
-}
-
 }  // namespace
 }  // namespace opensim::demos

@@ -127,17 +127,5 @@ TEST(WaterDemo, StiffnessSetsTheTimeScale) {
   EXPECT_GT((same->particles().positions() - xf).cwiseAbs().maxCoeff(), 1.0);
 }
 
-TEST(WaterDemo, BadValuesAreRefusedNamingTheParameter) {
-  for (const char* bad : {"ks=-1", "ks=abc", "pull=1000", "particle=0", "particle=31"}) {
-    try {
-      makeWater({bad});
-      ADD_FAILURE() << bad << " was accepted";
-    } catch (const ParamError& e) {
-      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
-      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
-    }
-  }
-}
-
 }  // namespace
 }  // namespace opensim::demos

@@ -156,7 +156,8 @@ TEST(Program, ToleranceRefusesAChosenSettingAndAnImpossibleTolerance) {
   ProgramRun r = run("render rope --tolerance 1e-3 --set integrator=rk4 --out " + out.string());
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("drop --set integrator=rk4"), std::string::npos) << r.output;
-  r = run("render collision --tolerance 1e-9 --seconds 2 --out " + out.string());
+  // Over 8 s the particle has bounced: contacts keep every method first order.
+  r = run("render collision --tolerance 1e-9 --seconds 8 --out " + out.string());
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("no integrator meets it for collision"), std::string::npos) << r.output;
   r = run("render rope --tolerance -1 --out " + out.string());
