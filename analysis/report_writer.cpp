@@ -167,7 +167,9 @@ void writeReport(const Report& report, const fs::path& dir, const std::string& c
      << "[orders.csv](orders.csv), [kepler_drift.csv](kepler_drift.csv), "
      << "[stability.csv](stability.csv), [frame_step.csv](frame_step.csv), "
      << "[tunnelling.csv](tunnelling.csv). The peer comparison with Boost.Odeint is in "
-     << "[peer_odeint.md](peer_odeint.md) (written by `opensim_accuracy_bench`).\n\n"
+     << "[peer_odeint.md](peer_odeint.md) (written by `opensim_accuracy_bench`). Each demo's "
+     << "solver, chosen by measurement with its own error measure, is in [demos.md](demos.md) "
+     << "(written by `opensim bench demos`).\n\n"
      << findingsMarkdown(report) << "\n## The hard cases\n\n";
   for (const HardCase& c : report.cases)
     md << "- **" << c.name << "**: " << c.description << ". Error: " << c.errorMeasure << ".\n";
