@@ -31,8 +31,13 @@ void ParticleDemo::step(double frameSeconds) {
 
 std::string ParticleDemo::solverLabel() const {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%s, dt %g", std::string(sim::name(sim_.integrator())).c_str(),
-                maxDt_);
+  // An adaptive method picks its own steps inside each dt (never past a frame boundary).
+  const std::string method(sim::name(sim_.integrator()));
+  if (sim::isAdaptive(sim_.integrator())) {
+    std::snprintf(buf, sizeof buf, "%s adaptive within dt %g", method.c_str(), maxDt_);
+  } else {
+    std::snprintf(buf, sizeof buf, "%s, dt %g", method.c_str(), maxDt_);
+  }
   return buf;
 }
 
