@@ -15,6 +15,8 @@ namespace opensim::demos {
 namespace {
 
 constexpr std::array<int, 12> kLadder{1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64};
+// Rungs of the ladder without a 10% fall of the error before a method is given up.
+constexpr int kFlatRungs = 3;
 // A run whose error passes this has left the scene: stop it there.
 constexpr double kStrayed = 1.0;
 
@@ -87,6 +89,20 @@ SolverTrial runTrial(const DemoInfo& info, const Assets& assets, const ChoiceReq
   return t;
 }
 
+// The first line of a trial's note, at most 60 characters, for the tables.
+std::string shortNote(const SolverTrial& t) {
+  std::string note = t.note.substr(0, t.note.find('\n'));
+  if (note.size() > 60) note = note.substr(0, 57) + "...";
+  return note.empty() ? note : "  " + note;
+}
+
+// Markdown table cells cannot hold a bare '|' (the measures write |E - E0|).
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  return out;
+}
+
 }  // namespace
 
 std::span<const int> substepLadder() { return kLadder; }
@@ -130,13 +146,28 @@ SolverChoice chooseSolver(const DemoInfo& info, const Assets& assets, const Choi
   long long best = std::numeric_limits<long long>::max();
   for (sim::Integrator method : methods) {
     const SolverTrial* previous = nullptr;
+    double lowest = std::numeric_limits<double>::infinity();
+    int sinceLower = 0;
     for (int k : kLadder) {
       // Cost grows with the sub-steps: skip steps that cannot beat the best so far.
       if (previous && previous->cost / previous->substeps * k >= best) break;
       c.trials.push_back(runTrial(info, assets, r, frames, simulatedFrame, method, k, reference));
-      const SolverTrial& t = c.trials.back();
+      SolverTrial& t = c.trials.back();
       previous = &t;
-      if (!t.meets(r.tolerance)) continue;
+      if (!t.meets(r.tolerance)) {
+        // Each rung is 1.33-2x finer, so even a first-order error falls 25% a rung. One that
+        // has not fallen 10% below its lowest for kFlatRungs rungs has hit a floor the step
+        // does not set (a grid, contacts): finer steps would only cost more.
+        if (!t.stable) continue;
+        if (t.error < 0.9 * lowest) {
+          lowest = t.error;
+          sinceLower = 0;
+        } else if (++sinceLower >= kFlatRungs) {
+          t.note = "error stopped falling with the step";
+          break;
+        }
+        continue;
+      }
       // At equal cost the smaller error wins (then the earlier, simpler method).
       if (t.cost < best || (t.cost == best && t.error < c.trials[*c.chosen].error)) {
         best = t.cost;
@@ -165,18 +196,11 @@ std::string choiceText(const SolverChoice& c) {
     else std::snprintf(error, sizeof error, "unstable");
     std::snprintf(line, sizeof line, "  %-17s %9d %10.4g %11s %12lld %8.3f%s\n",
                   std::string(sim::name(t.method)).c_str(), t.substeps, t.dt, error, t.cost,
-                  t.seconds, c.chosen == i ? "  <- chosen" : "");
+                  t.seconds, c.chosen == i ? "  <- chosen" : shortNote(t).c_str());
     out << line;
   }
   if (!c.chosen) out << "  no trial meets the tolerance\n";
   return out.str();
-}
-
-// Markdown table cells cannot hold a bare '|' (the measures write |E - E0|).
-static std::string cell(const std::string& text) {
-  std::string out;
-  for (char ch : text) out += ch == '|' ? std::string("\\|") : std::string(1, ch);
-  return out;
 }
 
 std::string choicesMarkdown(std::span<const SolverChoice> choices, const std::string& command) {
@@ -216,7 +240,10 @@ std::string choicesMarkdown(std::span<const SolverChoice> choices, const std::st
                     c.demo.c_str(), std::string(sim::name(t.method)).c_str(), t.substeps,
                     std::string(sim::name(t.method)).c_str(), t.substeps, t.dt,
                     t.stable ? analysis::number(t.error).c_str() : "unstable", t.cost,
-                    1e3 * t.seconds, c.chosen == i ? "**chosen**" : (t.meets(c.request.tolerance) ? "meets" : ""));
+                    1e3 * t.seconds,
+                    c.chosen == i ? "**chosen**"
+                    : t.meets(c.request.tolerance) ? "meets"
+                                                   : cell(shortNote(t)).c_str());
       out << row;
     }
     if (!c.chosen) out << "\nNo trial meets the tolerance.\n";
