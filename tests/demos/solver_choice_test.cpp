@@ -76,6 +76,20 @@ TEST(SolverChoice, ErrorsShrinkWithTheStepAtTheMethodsOrder) {
   EXPECT_NEAR(std::log2(e32 / e64), 1.0, 0.15);
 }
 
+TEST(SolverChoice, GivesUpWhereTheErrorHasAFloorTheStepDoesNotSet) {
+  // After the full swelling the reconstruction's mean radius misses r by 0.22-0.25% with
+  // every method and step: the field's 2-unit cells set that, not the step. At 1e-3 nothing
+  // meets it, and each method stops once its error stops falling instead of running the
+  // whole ladder.
+  const DemoInfo& d = findDemo("reconstruction");
+  const SolverChoice c = chooseAtDefaults(d, 1e-3);
+  EXPECT_EQ(c.pick(), nullptr) << choiceText(c);
+  int gaveUp = 0;
+  for (const auto& t : c.trials) gaveUp += t.note == "error stopped falling with the step";
+  EXPECT_GE(gaveUp, 1) << choiceText(c);
+  EXPECT_LT(c.trials.size(), substepLadder().size() * 4) << choiceText(c);
+}
+
 TEST(SolverChoice, TheAssignmentsSelectThePick) {
   const SolverChoice c = chooseAtDefaults(findDemo("planets"), 1e-6);
   ASSERT_NE(c.pick(), nullptr);
