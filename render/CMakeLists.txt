@@ -12,13 +12,13 @@ add_library(opensim_image
 )
 add_library(opensim::image ALIAS opensim_image)
 target_include_directories(opensim_image PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(opensim_image PRIVATE opensim_warnings)
+find_package(Threads REQUIRED)  # the FLIP map is filtered in strips on every core
+target_link_libraries(opensim_image PRIVATE Threads::Threads opensim_warnings)
 
 # opensim::render — OSMesa context, shaders, textures, drawing, MP4 (added by the renderer work).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GLEW REQUIRED IMPORTED_TARGET glew)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
-find_package(Threads REQUIRED)
 
 add_library(opensim_render
   camera.cpp

@@ -150,17 +150,18 @@ int main(int argc, char** argv) {
   const double idiff = get("BM_Idiff_Process"), startup = get("BM_Idiff_Startup");
   double load[1] = {-1};
   getloadavg(load, 1);
-  // Under load the wall time also counts the time this process waited for a core; the
-  // CPU time is what the comparison itself costs.
-  std::printf("\n%dx%d pair, single thread, load average %.1f on %u cores (wall / CPU):\n", kW, kH,
-              load[0], std::thread::hardware_concurrency());
+  // Under load the wall time also counts the time this process waited for a core. The FLIP
+  // map is filtered in strips on every core, so its CPU column is the calling thread's
+  // share only; the pixel tier and SSIM run on one thread.
+  std::printf("\n%dx%d pair, load average %.1f on %u cores (wall / CPU of the calling thread; "
+              "FLIP strips on every core):\n",
+              kW, kH, load[0], std::thread::hardware_concurrency());
   for (const char* n :
        {"BM_Compare_Pixel", "BM_Compare_FLIP", "BM_Compare_SSIM", "BM_LoadAndCompare_FLIP"}) {
     std::printf("  %-24s %8.2f / %6.2f ms\n", n + 3, get(n), get(n, true));
   }
-  std::printf("  FLIP tier target < 50 ms: %s by CPU time, %s by wall time\n",
-              flipCpu > 0 && flipCpu < 50 ? "met" : "NOT met",
-              flip > 0 && flip < 50 ? "met" : "NOT met");
+  std::printf("  FLIP tier target < 50 ms: %s by wall time (calling thread's CPU %.1f ms)\n",
+              flip > 0 && flip < 50 ? "met" : "NOT met", flipCpu);
   if (idiff > 0) {
     std::printf("  idiff process            %8.2f ms wall (start-up alone %.2f ms)\n", idiff,
                 startup);

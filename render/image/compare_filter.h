@@ -19,6 +19,9 @@ namespace opensim::image::detail {
 inline constexpr int kMaxTaps = 511;     // kernels up to radius 255
 inline constexpr int kStripWidth = 256;  // columns per strip; a multiple of every block
 
+// Strips of kStripWidth columns covering `width`.
+inline int stripCount(int width) { return (width + kStripWidth - 1) / kStripWidth; }
+
 // For j < m <= 4: out[j][i] = sum over k < taps of w[j][k] * src[k][i], for i < n.
 // Works in blocks of up to 64 columns, so it reads src[k][i] and writes out[j][i] up to
 // i < n rounded up to 64: callers give rows with that much room (the values there are
@@ -51,8 +54,11 @@ struct SeparablePlan {
 //   of image row y at column clamp(xStart + j, 0, width - 1).
 // sink(y, x0, n, const float* const* out): out[v][j] is vertical output v at (x0 + j, y);
 //   rows hold kStripWidth values, the first n meaningful.
+// Only the strips [firstStrip, endStrip) are filtered (all by default): strips are
+// independent, so threads can share one image between them, each with its own sink state.
 template <class Source, class Sink>
-void runSeparable(int width, int height, const SeparablePlan& plan, Source&& source, Sink&& sink) {
+void runSeparable(int width, int height, const SeparablePlan& plan, Source&& source, Sink&& sink,
+                  int firstStrip = 0, int endStrip = -1) {
   const int r = plan.radius, taps = 2 * r + 1, strip = kStripWidth;
   if (taps > kMaxTaps) throw std::invalid_argument("runSeparable: kernel radius above 255");
   const int padded = strip + 2 * r;
@@ -93,7 +99,8 @@ void runSeparable(int width, int height, const SeparablePlan& plan, Source&& sou
   float* outs1[4];
   const float* kernels[4];
 
-  for (int x0 = 0; x0 < width; x0 += strip) {
+  const int lastX = endStrip < 0 ? width : std::min(width, endStrip * strip);
+  for (int x0 = firstStrip * strip; x0 < lastX; x0 += strip) {
     const int n = std::min(strip, width - x0);
     int nextRow = 0;  // next image row to filter horizontally
     for (int y = 0; y < height; y += 2) {

@@ -1,11 +1,14 @@
 #include "render/image/flip.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "render/image/compare_fastmath.h"
 #include "render/image/compare_filter.h"
@@ -355,16 +358,27 @@ std::vector<float> flipErrorMap(const Image& reference, const Image& test, doubl
     toYCxCzRow(reference, y, xStart, count, rows[0], rows[1], rows[2]);
     toYCxCzRow(test, y, xStart, count, rows[3], rows[4], rows[5]);
   };
-  std::vector<float> scratch(10 * detail::kStripWidth);
-  auto part = [&](int i) { return &scratch[static_cast<size_t>(i) * detail::kStripWidth]; };
-  const PerImage r{part(0), part(1), part(2), part(3), part(4)};
-  const PerImage t{part(5), part(6), part(7), part(8), part(9)};
-  auto sink = [&](int y, int x0, int n, const float* const* rows) {
-    perImageRow(rows, r, n);
-    perImageRow(rows + 8, t, n);
-    flipRow(r, t, &map[static_cast<size_t>(y) * w + x0], n);
+  // Strips are independent and write disjoint columns of the map: split them between
+  // threads (the same arithmetic per strip, so the map is the same bit for bit).
+  auto runStrips = [&](int first, int end) {
+    std::vector<float> scratch(10 * detail::kStripWidth);
+    auto part = [&](int i) { return &scratch[static_cast<size_t>(i) * detail::kStripWidth]; };
+    const PerImage r{part(0), part(1), part(2), part(3), part(4)};
+    const PerImage t{part(5), part(6), part(7), part(8), part(9)};
+    auto sink = [&](int y, int x0, int n, const float* const* rows) {
+      perImageRow(rows, r, n);
+      perImageRow(rows + 8, t, n);
+      flipRow(r, t, &map[static_cast<size_t>(y) * w + x0], n);
+    };
+    detail::runSeparable(w, h, plan, source, sink, first, end);
   };
-  detail::runSeparable(w, h, plan, source, sink);
+  const int strips = detail::stripCount(w);
+  const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, std::min(strips, 8));
+  std::vector<std::thread> helpers;
+  for (int worker = 1; worker < threads; ++worker)
+    helpers.emplace_back(runStrips, strips * worker / threads, strips * (worker + 1) / threads);
+  runStrips(0, strips / threads);
+  for (auto& helper : helpers) helper.join();
   return map;
 }
 

@@ -75,6 +75,16 @@ TEST(Flip, MatchesTheDirectImplementationOnStructuredImages) {
   }
 }
 
+TEST(Flip, MatchesTheDirectImplementationAcrossStripsAndThreads) {
+  // 600 columns are three 256-column strips, shared between threads: the seams between
+  // strips (and between threads) must not show.
+  const Image ref = scene(600, 24), test = withNoise(scene(600, 24, 1, 1), 10);
+  const std::vector<float> fast = flipErrorMap(ref, test);
+  const std::vector<double> slow = testing::referenceFlip(ref, test, kFlipDefaultPixelsPerDegree);
+  for (size_t i = 0; i < fast.size(); ++i) ASSERT_NEAR(fast[i], slow[i], kTolerance) << i % 600;
+  EXPECT_EQ(fast, flipErrorMap(ref, test));  // and the same bits every time
+}
+
 TEST(Flip, OtherViewingDistancesMatchToo) {
   const Image ref = scene(40, 30), test = scene(40, 30, 0, 1);
   for (double ppd : {20.0, 40.0}) {
