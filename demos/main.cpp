@@ -29,6 +29,11 @@ void printParams(const std::string& name) {
     std::printf("%-14s %-10s %-32s %s\n", p.key.c_str(), p.defaultText().c_str(),
                 p.rangeText().c_str(), p.help.c_str());
   }
+  std::printf("\nThe default integrator and dt are the cheapest that keep %s under %g\n"
+              "(docs/accuracy/demos.md); --tolerance X picks them for another error, e.g.\n"
+              "  opensim render %s --tolerance %g\n",
+              d.accuracy.what.c_str(), d.accuracy.tolerance, d.name.c_str(),
+              d.accuracy.tolerance / 10);
   std::printf("\nChange any with --set key=value, e.g.\n  opensim render %s --set %s=%s\n",
               d.name.c_str(), d.params.empty() ? "key" : d.params.front().key.c_str(),
               d.params.empty() ? "value" : d.params.front().defaultText().c_str());
