@@ -7,9 +7,12 @@
 // Error control: sc_i = atol + rtol max(|y_i|, |y_new_i|) per component (positions and
 // velocities alike), err = sqrt(mean((e_i / sc_i)^2)); a step is kept when err <= 1 and
 // redone smaller otherwise; the next step is h min(10, max(0.2, 0.9 err^(-1/5))) (no growth
-// right after a rejection). advance() never steps past its end: the step that would reach
-// it (or come within 1% of it) is cut to land exactly there, and the step it would have
-// taken is carried to the next call, so frame boundaries do not shrink the steps.
+// right after a rejection). The controller works on err^2 (no square root), with the weights
+// 1 / sc_i formed before the last stage and err^(-1/5) from a table and a polynomial (to
+// ~1.4e-6, not pow): every step's next stages wait on it (sim/ode_core.h). advance() never
+// steps past its end: the step that would reach it (or come within 1% of it) is cut to land
+// exactly there, and the step it would have taken is carried to the next call, so frame
+// boundaries do not shrink the steps.
 #pragma once
 
 #include <Eigen/Core>

@@ -9,7 +9,9 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -79,6 +81,8 @@ class ExplicitCore {
     f(t + 0.5 * h, tmp_, k3_);
     tmp_ = y + h * k3_;
     f(t + h, tmp_, k4_);
+    // One fused expression: with k4 last (y + h/6 (k1 + 2 k2 + 2 k3) first) it measured 5-7%
+    // slower in bench/accuracy, and as two updates of y 30% slower.
     y += (h / 6.0) * (k1_ + 2.0 * (k2_ + k3_) + k4_);
     count(stats, 4);
   }
@@ -122,6 +126,7 @@ class DormandPrinceCore {
                  SolverStats& stats) {
     size(y);
     const double tEnd = t0 + duration;
+    const double rootMeanScale = std::sqrt(double(y.size()));  // sc_i sqrt(n): err^2 = sum
     double t = t0;
     f(t, y, k_[0]);
     ++stats.evaluations;
@@ -138,16 +143,17 @@ class DormandPrinceCore {
       const bool last = t + 1.01 * h >= tEnd;
       const double hs = last ? tEnd - t : h;
       stages(f, t, y, hs, stats);
-      f(t + hs, yNew_, k_[6]);  // the error estimate's 7th stage, next step's first (FSAL)
+      weights(y, tol, rootMeanScale);  // needs yNew_ only: done while f runs
+      f(t + hs, yNew_, k_[6]);         // the error estimate's 7th stage, next step's first (FSAL)
       ++stats.evaluations;
-      const double e = errorNorm(y, hs, tol);
-      if (e <= 1.0) {  // false for NaN: a non-finite stage is a rejection
+      const double err2 = squaredErrorNorm(hs);
+      if (err2 <= 1.0) {  // false for NaN: a non-finite stage is a rejection
         ++stats.accepted;
         t = last ? tEnd : t + hs;
         y.swap(yNew_);
         k_[0].swap(k_[6]);
         double factor =
-            e == 0.0 ? kMaxFactor : std::clamp(kSafety * shrink(e), kMinFactor, kMaxFactor);
+            err2 == 0.0 ? kMaxFactor : std::clamp(safeFactor(err2), kMinFactor, kMaxFactor);
         if (rejectedLast) factor = std::min(factor, 1.0);
         rejectedLast = false;
         const double hNew = std::min(hs * factor, tol.maxStep);
@@ -156,7 +162,7 @@ class DormandPrinceCore {
       } else {
         ++stats.rejected;
         rejectedLast = true;
-        h = hs * (std::isfinite(e) ? std::max(kMinFactor, kSafety * shrink(e)) : kMinFactor);
+        h = hs * (std::isfinite(err2) ? std::max(kMinFactor, safeFactor(err2)) : kMinFactor);
         if (h <= 1e-14 * std::max({std::abs(t), std::abs(tEnd), duration}))
           throw std::runtime_error("DormandPrince: step size underflow " + describe(t, h, tol) +
                                    ": the tolerance cannot be met (a singularity, a non-finite "
@@ -182,21 +188,55 @@ class DormandPrinceCore {
   static constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
                           e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
 
-  // err^(-1/5), the factor a 5th-order local error asks for. In float: a step factor needs no
-  // more, and powf costs a fraction of pow (it is called once a step).
-  static double shrink(double e) { return double(std::pow(float(e), -0.2f)); }
+  // kSafety err^(-1/5) = 0.9 (err^2)^(-1/10), the step factor a 5th-order local error asks
+  // for, to ~1.4e-6 relative (a step factor needs no more). It is on the critical path of
+  // every step (the next step's stages wait for h), where powf would cost more than a stage:
+  // err2 = 2^k m with m in [1, 2) gives 0.9 (2^k)^(-1/10) from a table and m^(-1/10) from a
+  // degree-5 polynomial in m - 3/2.
+  static double safeFactor(double err2) {
+    const auto bits = std::bit_cast<std::uint64_t>(err2);
+    const int k = std::clamp(int(bits >> 52) - 1023, kMinExponent, kMaxExponent);
+    const double u = std::bit_cast<double>((bits & kMantissa) | kOne) - 1.5;  // [-1/2, 1/2)
+    const double u2 = u * u;
+    const double p = (kP[0] + kP[1] * u) + u2 * ((kP[2] + kP[3] * u) + u2 * (kP[4] + kP[5] * u));
+    return kSafeTenthRoots[std::size_t(k - kMinExponent)] * p;
+  }
+  // err^2 outside [2^-40, 2^25) gives a factor outside [0.2, 10] (clamped) either way.
+  static constexpr int kMinExponent = -40, kMaxExponent = 24;
+  static constexpr std::uint64_t kMantissa = (std::uint64_t(1) << 52) - 1,
+                                 kOne = std::uint64_t(1023) << 52;
+  // (u + 3/2)^(-1/10) on [-1/2, 1/2]: the degree-5 Chebyshev interpolant, monomial form.
+  static constexpr double kP[6] = {0.9602654797026449,   -0.06401820458860745,
+                                   0.023402989842648676, -0.010913205880359989,
+                                   0.006387141380109251, -0.0035179986972897993};
+  // 0.9 (2^k)^(-1/10) for k = kMinExponent..kMaxExponent, from 2^(-1/10) by Newton steps.
+  static constexpr std::array<double, kMaxExponent - kMinExponent + 1> kSafeTenthRoots = [] {
+    double r = 0.93;  // r^10 = 1/2
+    for (int i = 0; i < 8; ++i) {
+      const double r3 = r * r * r;
+      const double r9 = r3 * r3 * r3;
+      r -= (r9 * r - 0.5) / (10.0 * r9);
+    }
+    std::array<double, kMaxExponent - kMinExponent + 1> t{};
+    double v = kSafety;
+    for (int k = 0; k <= kMaxExponent; ++k, v *= r) t[std::size_t(k - kMinExponent)] = v;
+    v = kSafety / r;
+    for (int k = -1; k >= kMinExponent; --k, v /= r) t[std::size_t(k - kMinExponent)] = v;
+    return t;
+  }();
 
   void size(const State& y) {
     for (State& k : k_) k.resizeLike(y);
     yNew_.resizeLike(y);
+    w_.resizeLike(y);
   }
 
   // Stages 2..6 from k_[0] = f(t, y), then yNew_ = the 5th-order solution. The weights are
-  // multiplied by h once, not once per component.
+  // multiplied by h once, not once per component, except in the first stage.
   template <class Rhs>
   void stages(Rhs& f, double t, const State& y, double h, SolverStats& stats) {
     auto& k = k_;
-    yNew_ = y + (h * a21) * k[0];
+    yNew_ = y + h * (a21 * k[0]);  // h arrives last (from the error control): one multiply-add
     f(t + c2 * h, yNew_, k[1]);
     yNew_ = y + (h * a31) * k[0] + (h * a32) * k[1];
     f(t + c3 * h, yNew_, k[2]);
@@ -212,16 +252,23 @@ class DormandPrinceCore {
     stats.evaluations += 5;
   }
 
-  // sqrt(mean((e_i / sc_i)^2)), e = h sum e_j k_j, sc_i = atol + rtol max(|y_i|, |ynew_i|).
-  double errorNorm(const State& y, double h, const Tolerances& tol) const {
+  // err = sqrt(mean((e_i / sc_i)^2)), e = h sum e_j k_j, sc_i = atol + rtol max(|y_i|,
+  // |ynew_i|). weights() sets w_i = 1 / (sc_i sqrt(n)) from y and yNew_ before the 7th stage;
+  // squaredErrorNorm() then returns err^2 = sum (e_i w_i)^2, with no division or sqrt after
+  // the stage.
+  void weights(const State& y, const Tolerances& tol, double rootMeanScale) {
+    w_ = ((tol.atol + tol.rtol * y.array().abs().max(yNew_.array().abs())) * rootMeanScale)
+             .inverse()
+             .matrix();
+  }
+  double squaredErrorNorm(double h) const {
     const auto& k = k_;
-    const double sum = (((h * e1) * k[0] + (h * e3) * k[2] + (h * e4) * k[3] + (h * e5) * k[4] +
-                         (h * e6) * k[5] + (h * e7) * k[6])
-                            .array() /
-                        (tol.atol + tol.rtol * y.array().abs().max(yNew_.array().abs())))
-                           .square()
-                           .sum();
-    return std::sqrt(sum / double(y.size()));
+    return (((h * e1) * k[0] + (h * e3) * k[2] + (h * e4) * k[3] + (h * e5) * k[4] +
+             (h * e6) * k[5] + (h * e7) * k[6])
+                .array() *
+            w_.array())
+        .square()
+        .sum();
   }
 
   // Hairer's starting step (Solving ODEs I, II.4): from the sizes of y, f and f's change.
@@ -252,7 +299,7 @@ class DormandPrinceCore {
   }
 
   std::array<State, 7> k_;
-  State yNew_;
+  State yNew_, w_;  // w_: the error weights (weights())
 };
 
 }  // namespace opensim::sim
