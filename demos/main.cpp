@@ -66,9 +66,19 @@ void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOpti
         *d, assets, {tolerance, options.fps, seconds, od::settingsFor(*d, options.settings)});
     std::printf("%s", od::choiceText(choice).c_str());
     if (!choice.pick()) {
-      throw od::ParamError("--tolerance " + std::to_string(tolerance) + ": no integrator meets it for " +
-                           d->name + " within 64 sub-steps a frame (" + d->accuracy.what +
-                           "); try a larger tolerance");
+      const od::SolverTrial* closest = nullptr;
+      for (const auto& t : choice.trials)
+        if (t.stable && (!closest || t.error < closest->error)) closest = &t;
+      char best[160] = "no run stayed stable";
+      if (closest)
+        std::snprintf(best, sizeof best, "the lowest was %.3g (%s, %d sub-step%s a frame)",
+                      closest->error, std::string(opensim::sim::name(closest->method)).c_str(),
+                      closest->substeps, closest->substeps == 1 ? "" : "s");
+      char tol[32];
+      std::snprintf(tol, sizeof tol, "%g", tolerance);
+      throw od::ParamError("--tolerance " + std::string(tol) + ": no integrator meets it for " +
+                           d->name + " within 64 sub-steps a frame (" + d->accuracy.what + "); " +
+                           best + ". Try a larger tolerance");
     }
     options.demoSettings[d->name] = choice.assignments();
   }
