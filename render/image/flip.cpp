@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -374,11 +375,27 @@ std::vector<float> flipErrorMap(const Image& reference, const Image& test, doubl
   };
   const int strips = detail::stripCount(w);
   const int threads = std::clamp(int(std::thread::hardware_concurrency()), 1, std::min(strips, 8));
+  // An exception in a worker (bad_alloc) is carried to the caller, not std::terminate; so is a
+  // thread that cannot start, after the started ones are joined.
+  std::vector<std::exception_ptr> failures(static_cast<size_t>(threads));
+  auto worker = [&](int index) {
+    try {
+      runStrips(strips * index / threads, strips * (index + 1) / threads);
+    } catch (...) {
+      failures[static_cast<size_t>(index)] = std::current_exception();
+    }
+  };
   std::vector<std::thread> helpers;
-  for (int worker = 1; worker < threads; ++worker)
-    helpers.emplace_back(runStrips, strips * worker / threads, strips * (worker + 1) / threads);
-  runStrips(0, strips / threads);
+  try {
+    for (int index = 1; index < threads; ++index) helpers.emplace_back(worker, index);
+  } catch (...) {
+    for (auto& helper : helpers) helper.join();
+    throw;
+  }
+  worker(0);
   for (auto& helper : helpers) helper.join();
+  for (const auto& failure : failures)
+    if (failure) std::rethrow_exception(failure);
   return map;
 }
 
