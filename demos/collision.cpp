@@ -37,6 +37,7 @@ class CollisionDemo : public ParticleDemo {
         triangle_({0, 60, -10}, {20, 55, 40}, {-20, 55, 40}) {  // tgl.set(p0, p1, p2)
     // p.getPosition().set(0, 130, 0): one particle, at rest.
     sim_.particles().add({0, p.real("height"), 0});
+    startHeight_ = p.real("height");
     // calculateForce: Force::constant(*p, gravity), gravity (0, -9, 0).
     sim_.forces().add<sim::Weight>(Eigen::Vector3d(0, -p.real("g"), 0));
     // After each step: the triangle (damped 0.4, inside-tolerance 0.01), then the plane
@@ -55,7 +56,7 @@ class CollisionDemo : public ParticleDemo {
     record();
   }
 
-  double startHeight() const { return trail_[0].y(); }
+  double startHeight() const { return startHeight_; }
 
   void draw(DrawContext& c) const override {
     auto& r = c.renderer;
@@ -101,6 +102,7 @@ class CollisionDemo : public ParticleDemo {
   }
 
  private:
+  double startHeight_ = 0;
   void record() {
     trail_[size_t(head_)] = particles().position(0).cast<float>();
     head_ = (head_ + 1) % kTrailFrames;
@@ -146,18 +148,16 @@ DemoInfo collisionDemo() {
       choice("inside", {"edges", "area"},
              "inside-triangle test: robust edge functions, or the thesis's sum of areas"),
       // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
-      // "collision symplectic-euler x32" (`opensim bench demos`).
+      // "collision symplectic-euler x8" (`opensim bench demos`).
       integratorParam(sim::Integrator::SymplecticEuler),
-      stepParam(1.0 / 960),
+      stepParam(1.0 / 240),
   };
   // Error: distance from a far finer run (the bounces' timing and height), over the height
   // the particle falls from. Each contact is resolved to a sub-step, so every method's error
-  // is first order in the step (the report shows equal errors at equal steps); 5e-3 of the
-  // drop is half the ball's radius.
-  d.accuracy = deviationFromReference(
-      "the start height",
-      [](const Demo& run) { return double(static_cast<const CollisionDemo&>(run).startHeight()); },
-      5e-3);
+  // is first order in the step (the report shows the RK2s and RK4 equal at equal steps).
+  d.accuracy = deviationFromReference("the start height", [](const Demo& run) {
+    return static_cast<const CollisionDemo&>(run).startHeight();
+  });
   d.create = [](const Params& p, const Assets&) { return std::make_unique<CollisionDemo>(p); };
   return d;
 }

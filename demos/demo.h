@@ -74,12 +74,11 @@ struct ErrorMeasure {
   std::string what;        // e.g. "max particle distance from the reference / 20"
   double tolerance = 1e-3;  // the tolerance the default solver meets
   // The run's error at the current frame. `reference` holds the particle positions of the
-  // same demo at the same frame, stepped with RK4 at solver_choice.h's kReferenceSubsteps
-  // sub-steps a frame (null when needsReference is false). A run's error is the largest over
-  // its frames (only the last one's with finalFrameOnly).
+  // same demo at the same frame, stepped with RK4 at referenceSubsteps sub-steps a frame
+  // (null when needsReference is false). A run's error is the largest over its frames.
   std::function<double(const Demo& run, const Eigen::Matrix3Xd* reference)> atFrame;
   bool needsReference = true;
-  bool finalFrameOnly = false;
+  int referenceSubsteps = 256;  // 4x the finest step the sweep tries
 };
 
 struct DemoInfo {

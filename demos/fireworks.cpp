@@ -172,8 +172,8 @@ DemoInfo fireworksDemo() {
            "lifetime lost per simulated second (thesis: 0.01 per frame; 0.3 = at 30 fps)"),
       integer("seed", 1, 0, 2147483647, "random seed (the same seed gives the same fountain)"),
       // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
-      // "fireworks midpoint x1" (`opensim bench demos`).
-      integratorParam(sim::Integrator::Midpoint),
+      // "fireworks heun x1" (`opensim bench demos`).
+      integratorParam(sim::Integrator::Heun),
       stepParam(1.0 / 30),
   };
   d.accuracy.what = "max distance of a spark from its exact parabola / the fountain's height";

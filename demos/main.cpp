@@ -1,5 +1,6 @@
 // The opensim program: list the demos, render them, compare images.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -30,10 +31,10 @@ void printParams(const std::string& name) {
                 p.rangeText().c_str(), p.help.c_str());
   }
   std::printf("\nThe default integrator and dt are the cheapest that keep %s under %g\n"
-              "(docs/accuracy/demos.md); --tolerance X picks them for another error, e.g.\n"
-              "  opensim render %s --tolerance %g\n",
+              "(docs/accuracy/demos.md); --tolerance X picks them for another error, e.g. a\n"
+              "looser, cheaper one:\n  opensim render %s --tolerance %g\n",
               d.accuracy.what.c_str(), d.accuracy.tolerance, d.name.c_str(),
-              d.accuracy.tolerance / 10);
+              d.accuracy.tolerance * 10);
   std::printf("\nChange any with --set key=value, e.g.\n  opensim render %s --set %s=%s\n",
               d.name.c_str(), d.params.empty() ? "key" : d.params.front().key.c_str(),
               d.params.empty() ? "value" : d.params.front().defaultText().c_str());
@@ -55,37 +56,60 @@ std::vector<double> parseTimes(const std::string& list) {
   return times;
 }
 
+// "--tolerance X": a finite number > 0, or a ParamError naming the option and the value.
+double parseTolerance(const std::string& text) {
+  try {
+    size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(value) && value > 0) return value;
+  } catch (const std::exception&) {
+  }
+  throw od::ParamError("--tolerance: expected a number > 0 (e.g. 1e-4), got '" + text + "'");
+}
+
+// Why no setting met the tolerance: the lowest error reached, and with what.
+std::string closestMiss(const od::SolverChoice& choice) {
+  const od::SolverTrial* closest = nullptr;
+  for (const auto& t : choice.trials)
+    if (t.stable && (!closest || t.error < closest->error)) closest = &t;
+  if (!closest) return "no setting ran to the end";
+  char text[160];
+  std::snprintf(text, sizeof text, "the lowest was %.3g (%s, %d sub-step%s a frame)",
+                closest->error, std::string(opensim::sim::name(closest->method)).c_str(),
+                closest->substeps, closest->substeps == 1 ? "" : "s");
+  return text;
+}
+
 // --tolerance: each demo's integrator and sub-steps, chosen by the same sweep as
-// `opensim bench demos`, before anything is rendered.
+// `opensim bench demos`, before anything is rendered. Every demo is swept, then any that no
+// setting satisfies are named together.
 void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOptions& options,
-                   double tolerance) {
+                   const std::string& toleranceText) {
+  const double tolerance = parseTolerance(toleranceText);
   const od::Assets assets = od::Assets::locate();
+  std::string missed;
   for (const od::DemoInfo* d : demos) {
     const double seconds = options.seconds.value_or(d->defaultSeconds);
     const auto choice = od::chooseSolver(
         *d, assets, {tolerance, options.fps, seconds, od::settingsFor(*d, options.settings)});
     std::printf("%s", od::choiceText(choice).c_str());
-    if (!choice.pick()) {
-      const od::SolverTrial* closest = nullptr;
-      for (const auto& t : choice.trials)
-        if (t.stable && (!closest || t.error < closest->error)) closest = &t;
-      char best[160] = "no run stayed stable";
-      if (closest)
-        std::snprintf(best, sizeof best, "the lowest was %.3g (%s, %d sub-step%s a frame)",
-                      closest->error, std::string(opensim::sim::name(closest->method)).c_str(),
-                      closest->substeps, closest->substeps == 1 ? "" : "s");
-      char tol[32];
-      std::snprintf(tol, sizeof tol, "%g", tolerance);
-      throw od::ParamError("--tolerance " + std::string(tol) + ": no integrator meets it for " +
-                           d->name + " within 64 sub-steps a frame (" + d->accuracy.what + "); " +
-                           best + ". Try a larger tolerance");
+    std::fflush(stdout);  // the tables before any error or progress line on stderr
+    if (choice.pick()) {
+      options.demoSettings[d->name] = choice.assignments();
+    } else {
+      missed += "\n  " + d->name + " (" + d->accuracy.what + "): " + closestMiss(choice);
     }
-    options.demoSettings[d->name] = choice.assignments();
+  }
+  if (!missed.empty()) {
+    throw od::ParamError("--tolerance " + toleranceText +
+                         ": no integrator within 64 sub-steps a frame meets it for" + missed +
+                         "\nTry a larger tolerance, or leave these demos out");
   }
 }
 
 int runRender(const std::vector<std::string>& names, od::RenderOptions options,
-              const std::string& show, const std::string& stills, double tolerance) {
+              const std::string& show, const std::string& stills,
+              const std::string& tolerance) {
   if (!show.empty()) options.overlays = od::Overlays::parse(show);
   if (!stills.empty()) options.stillTimes = parseTimes(stills);
   std::vector<const od::DemoInfo*> demos;
@@ -97,7 +121,7 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
     }
   }
   od::checkSettings(demos, options.settings);  // bad input fails before anything is written
-  if (tolerance > 0) chooseSolvers(demos, options, tolerance);
+  if (!tolerance.empty()) chooseSolvers(demos, options, tolerance);
   const auto results = od::renderDemos(demos, options);
   od::writeIndexPage(options.out, results);
   int failures = 0;
@@ -154,11 +178,10 @@ int main(int argc, char** argv) {
   bool noVideo = false;
   render->add_flag("--no-video", noVideo, "Write PNGs only");
   render->add_option("--shaders", options.shaders, "Shader folder (default: located)");
-  double tolerance = 0;
+  std::string tolerance;  // checked by parseTolerance, so a bad value is named plainly
   render->add_option("--tolerance", tolerance,
                      "Choose each demo's integrator and sub-steps: the cheapest whose error "
-                     "(the demo's own measure, see opensim bench demos) stays under this")
-      ->check(CLI::PositiveNumber);
+                     "(the demo's own measure, see opensim list --params NAME) stays under this");
   render->callback([&] {
     if (seconds > 0) options.seconds = seconds;
     options.video = !noVideo;
@@ -173,6 +196,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   } catch (const std::exception& e) {
+    std::fflush(stdout);
     std::fprintf(stderr, "opensim: %s\n", e.what());
     return 2;
   }

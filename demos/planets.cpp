@@ -71,6 +71,7 @@ class PlanetsDemo : public ParticleDemo {
     sim_.forces().add<sim::PairwiseGravitation>(p.real("G"));
     describeOrbit(p.real("G"));
     initialEnergy_ = sim_.kineticEnergy() + sim_.potentialEnergy();
+    startDistance_ = p.real("distance");
     std::mt19937 rng(7);  // the star field is decoration: a fixed seed
     std::normal_distribution<float> gauss;
     for (auto& s : stars_)
@@ -82,6 +83,8 @@ class PlanetsDemo : public ParticleDemo {
     ParticleDemo::step(frameSeconds);
     record();
   }
+
+  double startDistance() const { return startDistance_; }
 
   // |E - E0| / |E0| until the planet falls in (the merge then takes the energy away).
   double energyDrift() const {
@@ -216,7 +219,7 @@ class PlanetsDemo : public ParticleDemo {
   }
 
   double impactDistance_;
-  double initialEnergy_ = 0;
+  double initialEnergy_ = 0, startDistance_ = 1;
   bool merged_ = false;
   double mergeTime_ = 0;
   bool bound_ = true;
@@ -253,12 +256,15 @@ DemoInfo planetsDemo() {
       integratorParam(sim::Integrator::VelocityVerlet),
       stepParam(1.0 / 30),
   };
-  // Error: the two-body energy, which the exact motion keeps (an orbit that drifts in energy
-  // drifts in size and period).
-  d.accuracy.what = "energy drift |E - E0| / |E0|";
-  d.accuracy.needsReference = false;
-  d.accuracy.atFrame = [](const Demo& run, const Eigen::Matrix3Xd*) {
-    return static_cast<const PlanetsDemo&>(run).energyDrift();
+  // Error: the larger of the two-body energy drift (the orbit's size and period) and the
+  // bodies' distance from a far finer run over the start distance (the phase along the orbit,
+  // and a fall that comes early or late, which the energy alone would not show).
+  d.accuracy.what =
+      "max(energy drift |E - E0| / |E0|, max body distance from the reference / start distance)";
+  d.accuracy.atFrame = [](const Demo& run, const Eigen::Matrix3Xd* reference) {
+    const auto& planets = static_cast<const PlanetsDemo&>(run);
+    const double miss = (run.particles().positions() - *reference).colwise().norm().maxCoeff();
+    return std::max(planets.energyDrift(), miss / planets.startDistance());
   };
   d.create = [](const Params& p, const Assets&) { return std::make_unique<PlanetsDemo>(p); };
   return d;

@@ -57,12 +57,11 @@ class ReconstructionDemo : public ParticleDemo {
     return ParticleDemo::solverLabel() + buf;
   }
 
-  // |mean distance of the vertices from the centre - r| / r: how near the sphere the mesh is.
-  double radiusError() const {
-    const auto& x = particles().positions();
-    const double mean = (x.colwise() - centre_).colwise().norm().mean();
-    return std::abs(mean - radius_) / radius_;
+  // The mean distance of the vertices x from the centre: the swelling's progress.
+  double meanRadius(const Eigen::Matrix3Xd& x) const {
+    return (x.colwise() - centre_).colwise().norm().mean();
   }
+  double radius() const { return radius_; }
 
   void draw(DrawContext& c) const override {
     auto& r = c.renderer;
@@ -117,17 +116,22 @@ DemoInfo reconstructionDemo() {
       real("scale", 0.4, 0.05, 1.1, "scale of the 100-unit cube mesh (0.4: edge 40)"),
       real("timelapse", 6, 0.1, 100, "simulated seconds shown per video second"),
       // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
-      // "reconstruction euler x1" (`opensim bench demos`).
-      integratorParam(sim::Integrator::Euler),
+      // "reconstruction velocity-verlet x1" (`opensim bench demos`).
+      integratorParam(sim::Integrator::VelocityVerlet),
       stepParam(0.2),
   };
-  // Error: the issue's own test, the mean radius at the end within 1% of r.
-  d.accuracy.what = "|mean radius at the end - r| / r";
-  d.accuracy.tolerance = 1e-2;
-  d.accuracy.needsReference = false;
-  d.accuracy.finalFrameOnly = true;
-  d.accuracy.atFrame = [](const Demo& run, const Eigen::Matrix3Xd*) {
-    return static_cast<const ReconstructionDemo&>(run).radiusError();
+  // Error: the swelling itself, the mesh's mean radius against a far finer run's at every
+  // frame, over r. (Where it ends, within 1% of r, is set by the field's 2-unit cells whatever
+  // the solver: tests/demos/reconstruction_test.cpp.)
+  d.accuracy.what = "|mean radius - the reference's| / r";
+  // A frame is 0.2 s here; the motion's rate is sqrt(gain) = 0.14/s, so RK4 at 32 steps a
+  // frame (h = 6e-3) is already 32x finer than any step the sweep picks, at an eighth of the
+  // cost of 256 (17 s).
+  d.accuracy.referenceSubsteps = 32;
+  d.accuracy.atFrame = [](const Demo& run, const Eigen::Matrix3Xd* reference) {
+    const auto& shape = static_cast<const ReconstructionDemo&>(run);
+    return std::abs(shape.meanRadius(run.particles().positions()) - shape.meanRadius(*reference)) /
+           shape.radius();
   };
   d.create = [](const Params& p, const Assets& a) {
     return std::make_unique<ReconstructionDemo>(p, a);

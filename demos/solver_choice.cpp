@@ -16,7 +16,9 @@ namespace {
 
 constexpr std::array<int, 12> kLadder{1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64};
 // Rungs of the ladder without a 10% fall of the error before a method is given up.
-constexpr int kFlatRungs = 3;
+constexpr int kFlatRungs = 4;
+// The range of every demo's dt parameter (particle_demo.cpp's stepParam).
+constexpr double kLargestStep = 1.0, kSmallestStep = 1e-6;
 // A run whose error passes this has left the scene: stop it there.
 constexpr double kStrayed = 1.0;
 
@@ -42,7 +44,7 @@ long long costOf(const sim::Simulation& sim) {
 std::vector<Eigen::Matrix3Xd> referenceFrames(const DemoInfo& info, const Assets& assets,
                                               const ChoiceRequest& r, int frames,
                                               double simulatedFrame) {
-  const double dt = simulatedFrame / kReferenceSubsteps;
+  const double dt = simulatedFrame / info.accuracy.referenceSubsteps;
   auto demo = info.make(withSolver(r.settings, sim::Integrator::RK4, dt), assets);
   std::vector<Eigen::Matrix3Xd> out;
   out.reserve(size_t(frames));
@@ -69,7 +71,6 @@ SolverTrial runTrial(const DemoInfo& info, const Assets& assets, const ChoiceReq
     double worst = 0;
     for (int f = 1; f < frames; ++f) {
       demo->step(1.0 / r.fps);
-      if (measure.finalFrameOnly && f + 1 < frames) continue;
       const double e = measure.atFrame(*demo, measure.needsReference ? &reference[size_t(f)] : nullptr);
       if (!(e <= kStrayed)) {  // NaN too
         t.note = "left the scene at t = " + stepText(demo->time()) + " s";
@@ -81,7 +82,11 @@ SolverTrial runTrial(const DemoInfo& info, const Assets& assets, const ChoiceReq
       t.stable = true;
       t.error = worst;
     }
-  } catch (const sim::SimulationError& e) {
+  } catch (const ParamError&) {
+    throw;  // the user's settings, not the solver: reported as such
+  } catch (const std::exception& e) {
+    // Blown up, a step-size underflow, a linear solve that did not converge: this setting
+    // fails, the sweep goes on.
     t.note = e.what();
   }
   if (demo) t.cost = costOf(simulationOf(*demo, "chooseSolver"));
@@ -127,6 +132,9 @@ SolverChoice chooseSolver(const DemoInfo& info, const Assets& assets, const Choi
   c.measure = info.accuracy.what;
   c.request = r;
   const int frames = frameCount(r.seconds, r.fps);
+  if (frames < 2)
+    throw ParamError("--tolerance: " + info.name + " must run at least two frames to measure an "
+                     "error (--seconds of at least 2 / fps)");
 
   // Which methods apply, from the scene itself (implicit Euler needs forces it can linearise),
   // and how much simulated time a frame holds (a time-lapse demo steps more than 1 / fps).
@@ -145,15 +153,18 @@ SolverChoice chooseSolver(const DemoInfo& info, const Assets& assets, const Choi
 
   long long best = std::numeric_limits<long long>::max();
   for (sim::Integrator method : methods) {
-    const SolverTrial* previous = nullptr;
     double lowest = std::numeric_limits<double>::infinity();
     int sinceLower = 0;
     for (int k : kLadder) {
-      // Cost grows with the sub-steps: skip steps that cannot beat the best so far.
-      if (previous && previous->cost / previous->substeps * k >= best) break;
+      // Every step costs at least the method's own evaluations (an adaptive Dopri5 interval
+      // at least one step of them): stop where even that cannot beat, or tie, the best.
+      const long long floor = (long long)(frames - 1) * k * sim::forceEvaluationsPerStep(method);
+      if (floor > best) break;
+      const double dt = simulatedFrame / k;
+      if (dt > kLargestStep) continue;  // the demo's dt parameter goes up to 1 s
+      if (dt < kSmallestStep) break;
       c.trials.push_back(runTrial(info, assets, r, frames, simulatedFrame, method, k, reference));
       SolverTrial& t = c.trials.back();
-      previous = &t;
       if (!t.meets(r.tolerance)) {
         // Each rung is 1.33-2x finer, so even a first-order error falls 25% a rung. One that
         // has not fallen 10% below its lowest for kFlatRungs rungs has hit a floor the step
@@ -168,8 +179,9 @@ SolverChoice chooseSolver(const DemoInfo& info, const Assets& assets, const Choi
         }
         continue;
       }
-      // At equal cost the smaller error wins (then the earlier, simpler method).
-      if (t.cost < best || (t.cost == best && t.error < c.trials[*c.chosen].error)) {
+      // At equal cost a clearly smaller error (half or less) wins, else the earlier, simpler
+      // method: errors at rounding level (exact methods) must not decide.
+      if (t.cost < best || (t.cost == best && 2 * t.error <= c.trials[*c.chosen].error)) {
         best = t.cost;
         c.chosen = c.trials.size() - 1;
       }
@@ -193,7 +205,7 @@ std::string choiceText(const SolverChoice& c) {
     const auto& t = c.trials[i];
     char error[32];
     if (t.stable) std::snprintf(error, sizeof error, "%.3g", t.error);
-    else std::snprintf(error, sizeof error, "unstable");
+    else std::snprintf(error, sizeof error, "failed");
     std::snprintf(line, sizeof line, "  %-17s %9d %10.4g %11s %12lld %8.3f%s\n",
                   std::string(sim::name(t.method)).c_str(), t.substeps, t.dt, error, t.cost,
                   t.seconds, c.chosen == i ? "  <- chosen" : shortNote(t).c_str());
@@ -210,11 +222,11 @@ std::string choicesMarkdown(std::span<const SolverChoice> choices, const std::st
       << "Every integrator that applies to a demo runs over the demo's default length at 30 "
          "frames a second, at 1, 2, 3, 4, 6, 8, ... sub-steps a frame, scored with the demo's "
          "own error measure (stated in its file). A method stops at its first step that meets "
-         "the tolerance, or before a step that would cost more than the best so far. Cost is "
+         "the tolerance, before a step that would cost more than the best so far, or when its "
+         "error has not fallen 10% in 4 steps (a floor the step does not set). Cost is "
          "force evaluations over the run (implicit Euler adds its Jacobians and CG "
-         "iterations). The reference is RK4 at "
-      << kReferenceSubsteps
-      << " sub-steps a frame. The chosen row is each demo's default; its file cites the row.\n";
+         "iterations). The reference is RK4 at 256 sub-steps a frame unless the demo says "
+         "otherwise. The chosen row is each demo's default; its file cites the row.\n";
   out << "\n| demo | error measure | tolerance | chosen | error | cost |\n"
       << "|---|---|---:|---|---:|---:|\n";
   for (const auto& c : choices) {
@@ -239,7 +251,7 @@ std::string choicesMarkdown(std::span<const SolverChoice> choices, const std::st
       std::snprintf(row, sizeof row, "| %s %s x%d | %s | %d | %.6g | %s | %lld | %.1f | %s |\n",
                     c.demo.c_str(), std::string(sim::name(t.method)).c_str(), t.substeps,
                     std::string(sim::name(t.method)).c_str(), t.substeps, t.dt,
-                    t.stable ? analysis::number(t.error).c_str() : "unstable", t.cost,
+                    t.stable ? analysis::number(t.error).c_str() : "failed", t.cost,
                     1e3 * t.seconds,
                     c.chosen == i ? "**chosen**"
                     : t.meets(c.request.tolerance) ? "meets"

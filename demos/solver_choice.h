@@ -18,14 +18,12 @@
 
 namespace opensim::demos {
 
-// RK4 at this many sub-steps a frame is the reference run (4x the finest of the ladder).
-inline constexpr int kReferenceSubsteps = 256;
 // Sub-steps a frame that are tried, coarse to fine.
 std::span<const int> substepLadder();
 
 struct SolverTrial {
   sim::Integrator method = sim::Integrator::RK4;
-  int substeps = 1;  // per frame: dt = 1 / (fps * substeps)
+  int substeps = 1;  // per frame: dt = (simulated time of a frame) / substeps
   double dt = 0;
   double error = std::numeric_limits<double>::infinity();
   long long cost = 0;  // force-evaluation equivalents over the run
@@ -46,7 +44,9 @@ struct SolverChoice {
   std::string demo, measure;
   ChoiceRequest request;
   // Method by method (sim::allIntegrators order), coarse to fine. A method stops at the first
-  // step that meets the tolerance, or before a step that would cost more than the best so far.
+  // step that meets the tolerance, before a step that would cost more than the best so far,
+  // or when its error has not fallen 10% below its lowest for 4 steps (a floor the step does
+  // not set: a grid, contacts). Steps outside the dt parameter's [1e-6, 1] are skipped.
   std::vector<SolverTrial> trials;
   std::optional<size_t> chosen;  // into trials; none when no trial meets the tolerance
   double referenceSeconds = 0;
@@ -57,13 +57,15 @@ struct SolverChoice {
 };
 
 // Runs the sweep. Throws ParamError when request.settings set integrator or dt (the choice is
-// the tolerance's to make), a setting is invalid, or the tolerance is not > 0.
+// the tolerance's to make), a setting is invalid, the tolerance is not a number > 0, or the
+// run is shorter than two frames. A setting that fails (blows up, a step-size underflow, an
+// implicit solve that does not converge) is a row with stable = false and its note.
 SolverChoice chooseSolver(const DemoInfo& demo, const Assets& assets, const ChoiceRequest& request);
 
 // A fixed-width table of the trials and the pick, for the terminal.
 std::string choiceText(const SolverChoice& choice);
-// The report: one Markdown section per demo (rows numbered "<demo>/<n>" so demo files can
-// cite them), and the same rows as CSV.
+// The report: a summary, then one Markdown section per demo whose rows are named
+// "<demo> <integrator> x<substeps>" so demo files can cite them; and the same rows as CSV.
 std::string choicesMarkdown(std::span<const SolverChoice> choices, const std::string& command);
 std::string choicesCsv(std::span<const SolverChoice> choices);
 

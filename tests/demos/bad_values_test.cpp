@@ -25,8 +25,10 @@ TEST_P(RefusedValues, NameTheParameter) {
       findDemo(b.demo).make({bad}, Assets::locate());
       ADD_FAILURE() << b.demo << ": " << bad << " was accepted";
     } catch (const ParamError& e) {
-      const std::string key = bad.substr(0, bad.find('='));
+      // The message names the parameter and the value it refused.
+      const std::string key = bad.substr(0, bad.find('=')), value = bad.substr(bad.find('=') + 1);
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(value), std::string::npos) << e.what();
     }
   }
 }

@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
+#include "demos/error_measures.h"
 #include "demos/solver_choice.h"
 #include "sim/integrator.h"
+#include "sim/simulation.h"
 
 namespace opensim::demos {
 namespace {
@@ -77,17 +80,18 @@ TEST(SolverChoice, ErrorsShrinkWithTheStepAtTheMethodsOrder) {
 }
 
 TEST(SolverChoice, GivesUpWhereTheErrorHasAFloorTheStepDoesNotSet) {
-  // After the full swelling the reconstruction's mean radius misses r by 0.22-0.25% with
-  // every method and step: the field's 2-unit cells set that, not the step. At 1e-3 nothing
-  // meets it, and each method stops once its error stops falling instead of running the
-  // whole ladder.
-  const DemoInfo& d = findDemo("reconstruction");
-  const SolverChoice c = chooseAtDefaults(d, 1e-3);
+  // A measure stuck at 1% whatever the step (as a grid or the contacts can make one): no step
+  // meets 1e-3, and each method stops after 4 rungs without a 10% fall instead of running
+  // the whole ladder.
+  DemoInfo d = findDemo("explosion");
+  d.accuracy.needsReference = false;
+  d.accuracy.atFrame = [](const Demo&, const Eigen::Matrix3Xd*) { return 0.01; };
+  const SolverChoice c = chooseSolver(d, Assets::locate(), {1e-3, 30, 1, {}});
   EXPECT_EQ(c.pick(), nullptr) << choiceText(c);
-  int gaveUp = 0;
-  for (const auto& t : c.trials) gaveUp += t.note == "error stopped falling with the step";
-  EXPECT_GE(gaveUp, 1) << choiceText(c);
-  EXPECT_LT(c.trials.size(), substepLadder().size() * 4) << choiceText(c);
+  std::map<sim::Integrator, int> tried;
+  for (const auto& t : c.trials) ++tried[t.method];
+  for (const auto& [method, count] : tried) EXPECT_EQ(count, 5) << sim::name(method);
+  EXPECT_EQ(c.trials.back().note, "error stopped falling with the step");
 }
 
 TEST(SolverChoice, TheAssignmentsSelectThePick) {
@@ -96,9 +100,16 @@ TEST(SolverChoice, TheAssignmentsSelectThePick) {
   const auto a = c.assignments();
   ASSERT_EQ(a.size(), 2u);
   EXPECT_EQ(a[0], "integrator=" + std::string(sim::name(c.pick()->method)));
+  EXPECT_EQ(a[1].substr(0, 3), "dt=");
+  EXPECT_DOUBLE_EQ(std::stod(a[1].substr(3)), c.pick()->dt);
   auto demo = findDemo("planets").make(a, Assets::locate());
-  demo->step(1.0 / 30);  // the pick's sub-steps fit the frame exactly
+  demo->step(1.0 / 30);
   EXPECT_NEAR(demo->time(), 1.0 / 30, 1e-15);
+  // The demo took exactly the pick's sub-steps in that frame.
+  const auto& sim = simulationOf(*demo, "test");
+  EXPECT_EQ(sim.integrator(), c.pick()->method);
+  EXPECT_EQ(sim.solver().stats().evaluations,
+            c.pick()->substeps * sim::forceEvaluationsPerStep(c.pick()->method));
 }
 
 TEST(SolverChoice, RefusesSettingsItMustChooseAndBadTolerances) {

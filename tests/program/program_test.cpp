@@ -159,9 +159,14 @@ TEST(Program, ToleranceRefusesAChosenSettingAndAnImpossibleTolerance) {
   // Over 8 s the particle has bounced: contacts keep every method first order.
   r = run("render collision --tolerance 1e-9 --seconds 8 --out " + out.string());
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("no integrator meets it for collision"), std::string::npos) << r.output;
-  r = run("render rope --tolerance -1 --out " + out.string());
-  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("meets it for\n  collision"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the lowest was"), std::string::npos) << r.output;
+  for (const std::string bad : {"-1", "0", "nan", "abc"}) {
+    r = run("render rope --tolerance " + bad + " --out " + out.string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("--tolerance: expected a number > 0"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("'" + bad + "'"), std::string::npos) << r.output;
+  }
   EXPECT_FALSE(fs::exists(out / "rope")) << "nothing rendered on bad input";
   EXPECT_FALSE(fs::exists(out / "collision")) << "nothing rendered on bad input";
 }
