@@ -1,7 +1,10 @@
 // The opensim program: list the demos, render them, compare images.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include "demos/accuracy_command.h"
@@ -80,15 +83,45 @@ std::string closestMiss(const od::SolverChoice& choice) {
   return text;
 }
 
+// The --tolerance values: "X" for every demo, "NAME=X" for one (the demos' measures differ,
+// so `render all` may want one each). Returns the tolerance per demo being rendered; a demo
+// with none keeps its default solver.
+std::map<std::string, double> tolerancesFor(const std::vector<const od::DemoInfo*>& demos,
+                                            const std::vector<std::string>& items) {
+  std::map<std::string, double> out;
+  std::optional<double> everyDemo;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) {
+      everyDemo = parseTolerance(item);
+      continue;
+    }
+    const std::string name = item.substr(0, eq);
+    const bool rendered = std::any_of(demos.begin(), demos.end(),
+                                      [&](const od::DemoInfo* d) { return d->name == name; });
+    if (!rendered) {
+      od::findDemo(name);  // an unknown name: the error lists the valid ones
+      throw od::ParamError("--tolerance " + item + ": " + name + " is not being rendered");
+    }
+    out[name] = parseTolerance(item.substr(eq + 1));
+  }
+  if (everyDemo)
+    for (const od::DemoInfo* d : demos) out.emplace(d->name, *everyDemo);
+  return out;
+}
+
 // --tolerance: each demo's integrator and sub-steps, chosen by the same sweep as
 // `opensim bench demos`, before anything is rendered. Every demo is swept, then any that no
 // setting satisfies are named together.
 void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOptions& options,
-                   const std::string& toleranceText) {
-  const double tolerance = parseTolerance(toleranceText);
+                   const std::vector<std::string>& toleranceItems) {
+  const auto tolerances = tolerancesFor(demos, toleranceItems);
   const od::Assets assets = od::Assets::locate();
   std::string missed;
   for (const od::DemoInfo* d : demos) {
+    const auto given = tolerances.find(d->name);
+    if (given == tolerances.end()) continue;
+    const double tolerance = given->second;
     const double seconds = options.seconds.value_or(d->defaultSeconds);
     const auto choice = od::chooseSolver(
         *d, assets, {tolerance, options.fps, seconds, od::settingsFor(*d, options.settings)});
@@ -97,19 +130,22 @@ void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOpti
     if (choice.pick()) {
       options.demoSettings[d->name] = choice.assignments();
     } else {
-      missed += "\n  " + d->name + " (" + d->accuracy.what + "): " + closestMiss(choice);
+      char tol[32];
+      std::snprintf(tol, sizeof tol, "%g", tolerance);
+      missed += "\n  " + d->name + " at " + tol + " (" + d->accuracy.what +
+                "): " + closestMiss(choice);
     }
   }
   if (!missed.empty()) {
-    throw od::ParamError("--tolerance " + toleranceText +
-                         ": no integrator within 64 sub-steps a frame meets it for" + missed +
+    throw od::ParamError("--tolerance: no integrator within 64 sub-steps a frame meets it for" +
+                         missed +
                          "\nTry a larger tolerance, or leave these demos out");
   }
 }
 
 int runRender(const std::vector<std::string>& names, od::RenderOptions options,
               const std::string& show, const std::string& stills,
-              const std::string& tolerance) {
+              const std::vector<std::string>& tolerance) {
   if (!show.empty()) options.overlays = od::Overlays::parse(show);
   if (!stills.empty()) options.stillTimes = parseTimes(stills);
   std::vector<const od::DemoInfo*> demos;
@@ -171,17 +207,23 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.001, 3600.0));
   render->add_option("--samples", options.samples, "MSAA samples")->capture_default_str()
       ->check(CLI::Range(1, 16));
-  render->add_option("--set", options.settings, "Demo parameter, key=value (repeatable)");
+  // One value per occurrence (repeat the option), so `--set ks=1 rope` leaves rope a demo name.
+  render->add_option("--set", options.settings, "Demo parameter, key=value (repeatable)")
+      ->allow_extra_args(false)
+      ->take_all();
   render->add_option("--show", show, "Overlays: velocities,forces,springs,field,all");
   render->add_option("--stills", stills, "Times (s) of PNG stills, comma-separated");
   render->add_flag("--every-frame", options.everyFrame, "Write a PNG of every frame");
   bool noVideo = false;
   render->add_flag("--no-video", noVideo, "Write PNGs only");
   render->add_option("--shaders", options.shaders, "Shader folder (default: located)");
-  std::string tolerance;  // checked by parseTolerance, so a bad value is named plainly
+  std::vector<std::string> tolerance;  // checked by parseTolerance: a bad value is named
   render->add_option("--tolerance", tolerance,
                      "Choose each demo's integrator and sub-steps: the cheapest whose error "
-                     "(the demo's own measure, see opensim list --params NAME) stays under this");
+                     "(the demo's own measure, see opensim list --params NAME) stays under X; "
+                     "X for every demo, or NAME=X for one (repeatable)")
+      ->allow_extra_args(false)
+      ->take_all();
   render->callback([&] {
     if (seconds > 0) options.seconds = seconds;
     options.video = !noVideo;

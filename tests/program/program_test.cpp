@@ -151,6 +151,18 @@ TEST(Program, ToleranceChoosesTheSolverAndTheVideoShowsIt) {
   EXPECT_TRUE(fs::exists(out / "rope" / "rope.mp4")) << r.output;
 }
 
+TEST(Program, ToleranceCanBeGivenPerDemoAndOptionsComeBeforeNames) {
+  const fs::path out = freshFolder("tolerance_each");
+  const ProgramRun r = run("render --tolerance rope=1e-5 --tolerance 1e-2 --set ks=30 rope charges "
+                           "--seconds 1 --width 64 --height 36 --no-video --out " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("rope's length <= 1e-05"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("span (20) <= 0.01"), std::string::npos) << r.output;
+  const ProgramRun bad = run("render rope --tolerance planets=1e-3 --out " + out.string());
+  EXPECT_EQ(bad.exitCode, 2) << bad.output;
+  EXPECT_NE(bad.output.find("planets is not being rendered"), std::string::npos) << bad.output;
+}
+
 TEST(Program, ToleranceRefusesAChosenSettingAndAnImpossibleTolerance) {
   const fs::path out = freshFolder("tolerance_bad");
   ProgramRun r = run("render rope --tolerance 1e-3 --set integrator=rk4 --out " + out.string());
