@@ -4,13 +4,10 @@
 // it starts horizontal, falls and hangs. The constants were found by trial in the thesis:
 // with unit masses the cloth stretches a lot under its own weight, and that is its look.
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "demos/drawing.h"
 #include "demos/error_measures.h"
 #include "demos/particle_demo.h"
-#include "io/mesh_io.h"
 #include "sim/forces.h"
 #include "sim/spring_system.h"
 
@@ -21,19 +18,11 @@ class ClothDemo : public ParticleDemo {
  public:
   ClothDemo(const Params& p, const Assets& assets) : ParticleDemo(p) {
     // Import::ASEFileToMesh("../Meshes/planoRopa.ase", mesh)
-    const auto file = assets.file("meshes/cloth_grid.ase");
-    mesh_ = io::loadMesh(file);
-    if (mesh_.vertexCount() != 256) {
-      throw std::runtime_error(file.string() + ": expected a 16x16 grid (256 vertices), got " +
-                               std::to_string(mesh_.vertexCount()));
-    }
+    mesh_ = loadGrid(assets, "meshes/cloth_grid.ase", 16);
     // ss.createFromMesh(mesh, SPRINGSYSTEM_USE_MESH_SIZE, 30, 2); mesh.assignToParticleSystem(ss)
+    springs_ = addSpringMesh(mesh_, p.real("mass"), p.real("ks"), p.real("kd"));
     auto& ps = sim_.particles();
-    sim::addParticlesFromMesh(ps, mesh_, p.real("mass"));
-    side_ = (ps.positions().rowwise().maxCoeff() - ps.positions().rowwise().minCoeff()).maxCoeff();
-    springs_ =
-        sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"), p.real("kd"));
-    sim_.forces().add<sim::SpringForce>(springs_);
+    side_ = largestSide(ps.positions());
     // Force::constant(*ps, gravity); Force::viscosity(*ps, 0.1)
     sim_.forces().add<sim::Weight>(Eigen::Vector3d(0, -p.real("g"), 0));
     sim_.forces().add<sim::Viscosity>(p.real("viscosity"));

@@ -14,6 +14,10 @@ const sim::Simulation& simulationOf(const Demo& demo, const char* who) {
   return particleDemo->simulation();
 }
 
+double largestSide(const Eigen::Matrix3Xd& x) {
+  return x.cols() == 0 ? 0.0 : (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).maxCoeff();
+}
+
 ErrorMeasure deviationFromReference(const std::string& sizeName, SceneSize size,
                                     double tolerance) {
   ErrorMeasure m;

@@ -12,6 +12,9 @@ class Simulation;
 
 namespace opensim::demos {
 
+// The largest side of the bounding box of the points x (a scene's size).
+double largestSide(const Eigen::Matrix3Xd& x);
+
 // The size of the scene a demo frames (so an error of 1e-3 of it is under a pixel at 720p).
 using SceneSize = std::function<double(const Demo&)>;
 

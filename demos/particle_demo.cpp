@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+
+#include "io/mesh_io.h"
+#include "sim/forces.h"
 
 namespace opensim::demos {
 
@@ -15,6 +19,25 @@ ParamSpec integratorParam(sim::Integrator defaultMethod) {
 
 ParamSpec stepParam(double defaultDt) {
   return real("dt", defaultDt, 1e-6, 1.0, "largest solver step in seconds (frames are split)");
+}
+
+sim::Mesh loadGrid(const Assets& assets, const std::string& relative, int side) {
+  const auto file = assets.file(relative);
+  sim::Mesh mesh = io::loadMesh(file);
+  if (mesh.vertexCount() != side * side) {
+    throw std::runtime_error(file.string() + ": expected a " + std::to_string(side) + "x" +
+                             std::to_string(side) + " grid (" + std::to_string(side * side) +
+                             " vertices), got " + std::to_string(mesh.vertexCount()));
+  }
+  return mesh;
+}
+
+sim::SpringList ParticleDemo::addSpringMesh(const sim::Mesh& mesh, double mass, double ks,
+                                            double kd) {
+  sim::addParticlesFromMesh(sim_.particles(), mesh, mass);
+  sim::SpringList springs = sim::springsFromMesh(mesh, sim::RestLength::edgeLength(), ks, kd);
+  sim_.forces().add<sim::SpringForce>(springs);
+  return springs;
 }
 
 ParticleDemo::ParticleDemo(const Params& params)

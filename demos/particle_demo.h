@@ -6,7 +6,9 @@
 #include <string>
 
 #include "demos/demo.h"
+#include "sim/mesh.h"
 #include "sim/simulation.h"
+#include "sim/spring_system.h"
 
 namespace opensim::demos {
 
@@ -14,6 +16,10 @@ namespace opensim::demos {
 ParamSpec integratorParam(sim::Integrator defaultMethod);
 // `dt` parameter: the largest solver step; a frame is split into equal steps no larger.
 ParamSpec stepParam(double defaultDt);
+
+// A side x side grid mesh from the assets (the thesis's ASE planes), in the file's vertex
+// order; throws std::runtime_error naming the file and its vertex count when it is not one.
+sim::Mesh loadGrid(const Assets& assets, const std::string& relative, int side);
 
 class ParticleDemo : public Demo {
  public:
@@ -28,6 +34,11 @@ class ParticleDemo : public Demo {
   const sim::Simulation& simulation() const { return sim_; }
 
  protected:
+  // ss.createFromMesh(mesh, SPRINGSYSTEM_USE_MESH_SIZE, ks, kd): a particle of `mass` per
+  // vertex, a spring per unique edge with the edge's mesh length at rest, and their force.
+  // Returns the springs (for the overlays).
+  sim::SpringList addSpringMesh(const sim::Mesh& mesh, double mass, double ks, double kd);
+
   // Called after every solver step (lifetimes, timelines); the default does nothing.
   virtual void afterStep(double /*dt*/) {}
 

@@ -27,11 +27,7 @@ class ReconstructionDemo : public ParticleDemo {
     mesh_ *= Eigen::Affine3d(Eigen::Scaling(p.real("scale")));
     // ss.createFromMesh(mesh, 0, 0.002, 0.001); mesh.assignToParticleSystem(ss). Mode 0 is
     // the thesis's SPRINGSYSTEM_USE_MESH_SIZE: rest length = the edge's length in the mesh.
-    auto& ps = sim_.particles();
-    sim::addParticlesFromMesh(ps, mesh_, p.real("mass"));
-    springs_ =
-        sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"), p.real("kd"));
-    sim_.forces().add<sim::SpringForce>(springs_);
+    springs_ = addSpringMesh(mesh_, p.real("mass"), p.real("ks"), p.real("kd"));
 
     // voxel.setOrigen(-100,-100,-100); setSize(100,100,100); setVoxelSize(2,2,2); every
     // cell (i, j, k) holds (C - Cijk).normalize() * ((C - Cijk).modul() - r) * 0.02, with C

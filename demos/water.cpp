@@ -3,13 +3,11 @@
 // surface rests flat; pulling one particle out of the plane starts the waves. No gravity,
 // no damping: the energy stays (kinetic + spring) as RK4 keeps it.
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include "demos/drawing.h"
 #include "demos/error_measures.h"
 #include "demos/particle_demo.h"
-#include "io/mesh_io.h"
 #include "sim/forces.h"
 #include "sim/spring_system.h"
 
@@ -23,19 +21,11 @@ class WaterDemo : public ParticleDemo {
   WaterDemo(const Params& p, const Assets& assets) : ParticleDemo(p) {
     // Import::ASEFileToMesh("./Meshes/plane.ase", mesh): vertex 16*row + col (io reads the
     // file's own vertex order, which is the thesis's numbering).
-    const auto file = assets.file("meshes/water_grid.ase");
-    mesh_ = io::loadMesh(file);
-    if (mesh_.vertexCount() != kSide * kSide) {
-      throw std::runtime_error(file.string() + ": expected a 16x16 grid (256 vertices), got " +
-                               std::to_string(mesh_.vertexCount()));
-    }
+    mesh_ = loadGrid(assets, "meshes/water_grid.ase", kSide);
     // ss.createFromMesh(mesh, SPRINGSYSTEM_USE_MESH_SIZE, 10, 0); mesh.assignToParticleSystem(ss)
+    springs_ = addSpringMesh(mesh_, p.real("mass"), p.real("ks"), p.real("kd"));
     auto& ps = sim_.particles();
-    sim::addParticlesFromMesh(ps, mesh_, p.real("mass"));
-    side_ = (ps.positions().rowwise().maxCoeff() - ps.positions().rowwise().minCoeff()).maxCoeff();
-    springs_ =
-        sim::springsFromMesh(mesh_, sim::RestLength::edgeLength(), p.real("ks"), p.real("kd"));
-    sim_.forces().add<sim::SpringForce>(springs_);
+    side_ = largestSide(ps.positions());
 
     // Block every particle of the border.
     for (int i = 0; i < kSide; ++i) {
