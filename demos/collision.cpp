@@ -78,7 +78,7 @@ class CollisionDemo : public ParticleDemo {
     r.drawMesh(disc({x.x(), 0.08f, x.z()}, 2.2f), shadow);
 
     r.drawSpheres({&x, 1}, 1.3f, {1.0f, 0.72f, 0.2f, 1});
-    drawTrail(r);
+    trail_.draw(r, 5, {1.0f, 0.8f, 0.4f, 0.8f}, 3);
     drawParticleOverlays(r, sim_, c.overlays, 14);
 
     // The triangle last: translucent, so the particle shows through it.
@@ -103,27 +103,10 @@ class CollisionDemo : public ParticleDemo {
 
  private:
   double startHeight_ = 0;
-  void record() {
-    trail_[size_t(head_)] = particles().position(0).cast<float>();
-    head_ = (head_ + 1) % kTrailFrames;
-    count_ = std::min(count_ + 1, kTrailFrames);
-  }
-
-  void drawTrail(render::Renderer& r) const {
-    const int chunks = 5, per = kTrailFrames / chunks;
-    for (int k = 0; k < chunks; ++k) {
-      std::vector<render::Vec3f> ends;
-      for (int age = k * per; age < (k + 1) * per && age + 1 < count_; ++age) {
-        ends.push_back(trail_[size_t((head_ - 1 - age + 2 * kTrailFrames) % kTrailFrames)]);
-        ends.push_back(trail_[size_t((head_ - 2 - age + 2 * kTrailFrames) % kTrailFrames)]);
-      }
-      if (!ends.empty()) r.drawLines(ends, {1.0f, 0.8f, 0.4f, 0.8f * (1 - float(k) / chunks)}, 3);
-    }
-  }
+  void record() { trail_.record(particles().position(0).cast<float>()); }
 
   sim::Triangle triangle_;
-  std::array<render::Vec3f, kTrailFrames> trail_;
-  int head_ = 0, count_ = 0;
+  Trail trail_{kTrailFrames};
 };
 
 }  // namespace

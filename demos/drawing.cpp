@@ -1,5 +1,7 @@
 #include "demos/drawing.h"
 
+#include <algorithm>
+
 #include "demos/demo.h"
 
 namespace opensim::demos {
@@ -66,6 +68,32 @@ void drawParticleOverlays(render::Renderer& r, const sim::Simulation& sim, const
                           float longestArrow) {
   if (o.velocities) drawVelocities(r, sim.particles(), longestArrow);
   if (o.forces) drawForces(r, sim, longestArrow);
+}
+
+void Trail::record(const render::Vec3f& x) {
+  const int capacity = int(points_.size());
+  points_[static_cast<size_t>(head_)] = x;
+  head_ = (head_ + 1) % capacity;
+  count_ = std::min(count_ + 1, capacity);
+}
+
+const render::Vec3f& Trail::at(int age) const {
+  const int capacity = int(points_.size());
+  return points_[static_cast<size_t>((head_ - 1 - age + 2 * capacity) % capacity)];
+}
+
+void Trail::draw(render::Renderer& r, int chunks, const render::Color& colour, float width) const {
+  const int per = int(points_.size()) / chunks;
+  for (int k = 0; k < chunks; ++k) {
+    std::vector<render::Vec3f> ends;
+    for (int age = k * per; age < (k + 1) * per && age + 1 < count_; ++age) {
+      ends.push_back(at(age));
+      ends.push_back(at(age + 1));
+    }
+    render::Color c = colour;
+    c.w() = colour.w() * (1 - float(k) / float(chunks));
+    if (!ends.empty()) r.drawLines(ends, c, width);
+  }
 }
 
 }  // namespace opensim::demos

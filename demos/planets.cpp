@@ -106,7 +106,7 @@ class PlanetsDemo : public ParticleDemo {
     r.drawPoints({stars_.data() + 600, 300}, 2.5f, {0.9f, 0.92f, 1.0f, 0.9f});
 
     if (bound_ && ecc_ < 0.999 && normal_.norm() > 0.5) drawPredictedOrbit(r);  // not radial
-    drawTrail(r);
+    trail_.draw(r, 10, {0.45f, 0.75f, 1.0f, 0.9f}, 2.5f);  // fading from the planet back
     render::Material sunLook;
     sunLook.texture = &r.texture(c.assets.file("textures/sun.png"));
     sunLook.lit = false;
@@ -194,29 +194,7 @@ class PlanetsDemo : public ParticleDemo {
     r.drawLines(ends, {0.55f, 0.6f, 0.7f, 0.35f}, 1.0f);
   }
 
-  // The trail fades from the planet backwards, drawn in chunks of decreasing alpha.
-  void drawTrail(render::Renderer& r) const {
-    const int chunks = 10, per = kTrailFrames / chunks;
-    for (int k = 0; k < chunks; ++k) {
-      std::vector<render::Vec3f> ends;
-      for (int age = k * per; age < (k + 1) * per && age + 1 < trailCount_; ++age) {
-        ends.push_back(trailAt(age));
-        ends.push_back(trailAt(age + 1));
-      }
-      const float alpha = 0.9f * (1 - float(k) / chunks);
-      if (!ends.empty()) r.drawLines(ends, {0.45f, 0.75f, 1.0f, alpha}, 2.5f);
-    }
-  }
-
-  void record() {
-    trail_[size_t(trailHead_)] = particles().position(1).cast<float>();
-    trailHead_ = (trailHead_ + 1) % kTrailFrames;
-    trailCount_ = std::min(trailCount_ + 1, kTrailFrames);
-  }
-  // Position `age` frames ago (0 = now).
-  render::Vec3f trailAt(int age) const {
-    return trail_[size_t((trailHead_ - 1 - age + 2 * kTrailFrames) % kTrailFrames)];
-  }
+  void record() { trail_.record(particles().position(1).cast<float>()); }
 
   double impactDistance_;
   double initialEnergy_ = 0, startDistance_ = 1;
@@ -227,8 +205,7 @@ class PlanetsDemo : public ParticleDemo {
   Eigen::Vector3d axis_, normal_, comVelocity_, com0_;
   render::MeshData sunSphere_, planetSphere_;
   std::array<render::Vec3f, 900> stars_;
-  std::array<render::Vec3f, kTrailFrames> trail_;
-  int trailHead_ = 0, trailCount_ = 0;
+  Trail trail_{kTrailFrames};
 };
 
 }  // namespace
