@@ -78,12 +78,7 @@ sim::Simulation keplerScene(const KeplerOrbit& orbit, sim::Integrator method) {
 
 sim::OdeRhs keplerRhs(double GM) {
   return [GM](double, const Eigen::VectorXd& y, Eigen::VectorXd& dy) {
-    const double r2 = y[0] * y[0] + y[1] * y[1];
-    const double s = -GM / (r2 * std::sqrt(r2));
-    dy[0] = y[2];
-    dy[1] = y[3];
-    dy[2] = s * y[0];
-    dy[3] = s * y[1];
+    keplerDerivative(GM, y, dy);
   };
 }
 

@@ -2,6 +2,7 @@
 // restricted three-body problem, and Rutherford (Coulomb) scattering.
 #pragma once
 
+#include <cmath>
 #include <Eigen/Core>
 #include <string>
 
@@ -31,6 +32,18 @@ constexpr int kSun = 0, kPlanet = 1;
 sim::Simulation keplerScene(const KeplerOrbit& orbit, sim::Integrator method);
 // The plain-ODE form, y = (x, y, vx, vy).
 sim::OdeRhs keplerRhs(double GM);
+// The formula keplerRhs wraps: dy = (vx, vy, -GM x / |x|^3) for y = (x, y, vx, vy), for any
+// indexable state (Eigen vectors, odeint's std::array and std::vector), so our solvers and
+// the Boost.Odeint peer integrate exactly the same right-hand side.
+template <class State>
+inline void keplerDerivative(double GM, const State& y, State& dy) {
+  const double r2 = y[0] * y[0] + y[1] * y[1];
+  const double s = -GM / (r2 * std::sqrt(r2));
+  dy[0] = y[2];
+  dy[1] = y[3];
+  dy[2] = s * y[0];
+  dy[3] = s * y[1];
+}
 Eigen::VectorXd keplerOdeState(const PhasePoint& p);
 // Per unit mass, of particle kPlanet of a keplerScene.
 double orbitalEnergy(const sim::Simulation& sim, const KeplerOrbit& orbit);

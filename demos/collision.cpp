@@ -2,7 +2,6 @@
 // weight onto a tilted triangle, bounces down it with restitution 0.4, leaves it over its
 // lower edge and bounces on the plane y = 0 with restitution 0.8 (SPEC 2.5, with the
 // corrected damped velocity of SPEC 5 item 4).
-#include <array>
 #include <cmath>
 
 #include "demos/drawing.h"
@@ -102,9 +101,9 @@ class CollisionDemo : public ParticleDemo {
   }
 
  private:
-  double startHeight_ = 0;
   void record() { trail_.record(particles().position(0).cast<float>()); }
 
+  double startHeight_ = 0;
   sim::Triangle triangle_;
   Trail trail_{kTrailFrames};
 };

@@ -45,12 +45,7 @@ struct Kepler {
   template <class State>
   void operator()(const State& y, State& dy, double) const {
     ++*calls;
-    const double r2 = y[0] * y[0] + y[1] * y[1];
-    const double s = -kOrbit.GM / (r2 * std::sqrt(r2));
-    dy[0] = y[2];
-    dy[1] = y[3];
-    dy[2] = s * y[0];
-    dy[3] = s * y[1];
+    an::keplerDerivative(kOrbit.GM, y, dy);
   }
 };
 
@@ -132,12 +127,7 @@ Run oursParticles(sim::Integrator m, long long steps, double tol) {
 // for odeint's std::array state.
 struct Kepler4 {
   void operator()(double, const Eigen::Vector4d& y, Eigen::Vector4d& dy) const {
-    const double r2 = y[0] * y[0] + y[1] * y[1];
-    const double s = -kOrbit.GM / (r2 * std::sqrt(r2));
-    dy[0] = y[2];
-    dy[1] = y[3];
-    dy[2] = s * y[0];
-    dy[3] = s * y[1];
+    an::keplerDerivative(kOrbit.GM, y, dy);
   }
 };
 
