@@ -8,20 +8,10 @@
 #include "sim/forces.h"
 #include "sim/integrator.h"
 #include "sim/simulation.h"
+#include "tests/sim/recording_force.h"
 
 namespace opensim::sim {
 namespace {
-
-// Records every evaluation time.
-class RecordingForce : public Force {
- public:
-  mutable std::vector<double> times;
-  void accumulate(const ParticleSystem&, const Eigen::Matrix3Xd&, const Eigen::Matrix3Xd&, double t,
-                  Eigen::Matrix3Xd&) const override {
-    times.push_back(t);
-  }
-  std::string name() const override { return "Recording"; }
-};
 
 Tolerances tolerance(double tol) {
   Tolerances t;

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "sim/forces.h"
+#include "tests/sim/recording_force.h"
 
 namespace opensim::sim {
 namespace {
@@ -79,18 +80,6 @@ TEST(Integrator, PlainOdeRefusesTheSecondOrderMethodsAndBadSteps) {
     }
   }
 }
-
-// Records each evaluation's time: the count must match forceEvaluationsPerStep, and the
-// times the stages' nodes.
-class RecordingForce : public Force {
- public:
-  mutable std::vector<double> times;
-  void accumulate(const ParticleSystem&, const Eigen::Matrix3Xd&, const Eigen::Matrix3Xd&, double t,
-                  Eigen::Matrix3Xd&) const override {
-    times.push_back(t);
-  }
-  std::string name() const override { return "Recording"; }
-};
 
 TEST(Integrator, EvaluatesTheForcesOncePerStageAtTheStageTimes) {
   const double t0 = 1.0, h = 0.5;
