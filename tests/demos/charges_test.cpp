@@ -8,6 +8,7 @@
 
 #include "demos/particle_demo.h"
 #include "sim/simulation.h"
+#include "tests/demos/pinned_solver.h"
 
 namespace opensim::demos {
 namespace {
@@ -15,12 +16,8 @@ namespace {
 constexpr double kFrame = 1.0 / 30;
 
 std::unique_ptr<Demo> makeCharges(const std::vector<std::string>& settings = {}) {
-  // These tests check the physics with bounds derived from RK4 at dt 0.005 (the thesis's
-  // solver); the demo's default is the cheaper one docs/accuracy/demos.md chose, tested in
-  // solver_choice_test.cpp. Later settings override these.
-  std::vector<std::string> all{"integrator=rk4", "dt=0.005"};
-  all.insert(all.end(), settings.begin(), settings.end());
-  return findDemo("charges").make(all, Assets::locate());
+  // The bounds below are RK4's at dt 0.005.
+  return makeWithSolver("charges", "rk4", "0.005", settings);
 }
 
 // Net Coulomb force (per C q^2) on the right inner charge at x, its mirror image at -x and

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "demos/particle_demo.h"
+#include "tests/demos/pinned_solver.h"
 
 namespace opensim::demos {
 namespace {
@@ -15,12 +16,8 @@ constexpr double kFrame = 1.0 / 30, kG = 9;
 constexpr double kStep = kFrame / 4;
 
 std::unique_ptr<Demo> makeCollision(const std::vector<std::string>& settings = {}) {
-  // These tests check the physics with bounds derived from RK4 at dt 0.01 (the thesis's
-  // solver); the demo's default is the cheaper one docs/accuracy/demos.md chose, tested in
-  // solver_choice_test.cpp. Later settings override these.
-  std::vector<std::string> all{"integrator=rk4", "dt=0.01"};
-  all.insert(all.end(), settings.begin(), settings.end());
-  return findDemo("collision").make(all, Assets::locate());
+  // The bounds below are RK4's at dt 0.01.
+  return makeWithSolver("collision", "rk4", "0.01", settings);
 }
 
 struct Bounce {

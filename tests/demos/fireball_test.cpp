@@ -8,6 +8,7 @@
 
 #include "demos/particle_demo.h"
 #include "sim/simulation.h"
+#include "tests/demos/pinned_solver.h"
 
 namespace opensim::demos {
 namespace {
@@ -15,12 +16,8 @@ namespace {
 constexpr double kFrame = 1.0 / 30;
 
 std::unique_ptr<Demo> makeFireball(const std::vector<std::string>& settings = {}) {
-  // These tests check the physics with bounds derived from Euler at dt 0.01 (the solver the
-  // demo had before docs/accuracy/demos.md chose a cheaper one, tested in
-  // solver_choice_test.cpp). Later settings override these.
-  std::vector<std::string> all{"integrator=euler", "dt=0.01"};
-  all.insert(all.end(), settings.begin(), settings.end());
-  return findDemo("fireball").make(all, Assets::locate());
+  // The bounds below are Euler's at dt 0.01.
+  return makeWithSolver("fireball", "euler", "0.01", settings);
 }
 
 std::uint64_t hashOf(const Demo& d) {

@@ -7,17 +7,14 @@
 
 #include "demos/particle_demo.h"
 #include "sim/simulation.h"
+#include "tests/demos/pinned_solver.h"
 
 namespace opensim::demos {
 namespace {
 
 std::unique_ptr<Demo> makeFireworks(const std::vector<std::string>& settings = {}) {
-  // These tests check the physics with bounds derived from Euler at dt 1/60 (the solver the
-  // demo had before docs/accuracy/demos.md chose a cheaper one, tested in
-  // solver_choice_test.cpp). Later settings override these.
-  std::vector<std::string> all{"integrator=euler", "dt=0.016666666666666666"};
-  all.insert(all.end(), settings.begin(), settings.end());
-  return findDemo("fireworks").make(all, Assets::locate());
+  // The bounds below are Euler's at dt 1/60.
+  return makeWithSolver("fireworks", "euler", "0.016666666666666666", settings);
 }
 
 // Steady-state statistics of one spark's height, exact for the demo's scheme. A spark starts

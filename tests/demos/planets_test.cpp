@@ -9,6 +9,7 @@
 
 #include "demos/particle_demo.h"
 #include "sim/simulation.h"
+#include "tests/demos/pinned_solver.h"
 
 namespace opensim::demos {
 namespace {
@@ -17,12 +18,8 @@ constexpr double kFrame = 1.0 / 30, kPi = std::numbers::pi;
 constexpr double kMu = 1.0 * (100 + 1), kStart = 10;  // G (m1 + m2), start distance
 
 std::unique_ptr<Demo> makePlanets(const std::vector<std::string>& settings) {
-  // These tests check the physics with bounds derived from RK4 at dt 0.005 (the thesis's
-  // solver); the demo's default is the cheaper one docs/accuracy/demos.md chose, tested in
-  // solver_choice_test.cpp. Later settings override these.
-  std::vector<std::string> all{"integrator=rk4", "dt=0.005"};
-  all.insert(all.end(), settings.begin(), settings.end());
-  return findDemo("planets").make(all, Assets::locate());
+  // The bounds below are RK4's at dt 0.005.
+  return makeWithSolver("planets", "rk4", "0.005", settings);
 }
 
 const sim::Simulation& simOf(const Demo& d) {

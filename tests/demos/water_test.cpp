@@ -8,6 +8,7 @@
 
 #include "demos/particle_demo.h"
 #include "sim/simulation.h"
+#include "tests/demos/pinned_solver.h"
 
 namespace opensim::demos {
 namespace {
@@ -15,12 +16,8 @@ namespace {
 constexpr double kFrame = 1.0 / 30;
 
 std::unique_ptr<Demo> makeWater(const std::vector<std::string>& settings = {}) {
-  // These tests check the physics with bounds derived from RK4 at dt 1/60 (the solver the
-  // demo had before docs/accuracy/demos.md chose a cheaper one, tested in
-  // solver_choice_test.cpp). Later settings override these.
-  std::vector<std::string> all{"integrator=rk4", "dt=0.016666666666666666"};
-  all.insert(all.end(), settings.begin(), settings.end());
-  return findDemo("water").make(all, Assets::locate());
+  // The bounds below are RK4's at dt 1/60.
+  return makeWithSolver("water", "rk4", "0.016666666666666666", settings);
 }
 
 const sim::Simulation& simOf(const Demo& d) {
