@@ -5,11 +5,11 @@
 // fresh draw from the seeded generator.
 #include <array>
 #include <cmath>
-#include <random>
 
 #include "demos/drawing.h"
 #include "demos/error_measures.h"
 #include "demos/particle_demo.h"
+#include "sim/random.h"
 
 namespace opensim::demos {
 namespace {
@@ -27,10 +27,8 @@ class ExplosionDemo : public ParticleDemo {
     // calculateForce does nothing: no forces are added.
     nextExplosion_ = first_;
     if (first_ <= 0) afterStep(0);  // an explosion at t = 0
-    std::mt19937 sky(11);  // decoration only: its own fixed seed, never the physics' stream
-    std::normal_distribution<float> gauss;
-    for (auto& s : stars_)
-      s = 4000.0f * render::Vec3f(gauss(sky), gauss(sky), gauss(sky)).normalized();
+    sim::Random sky(11);  // decoration only: its own fixed seed, never the physics' stream
+    for (auto& s : stars_) s = 4000.0f * sky.onSphere().cast<float>();
   }
 
   void draw(DrawContext& c) const override {
@@ -103,10 +101,10 @@ class ExplosionDemo : public ParticleDemo {
 
   void explode() {
     auto& ps = sim_.particles();
-    std::uniform_real_distribution<double> component(-amplitude_ / 2, amplitude_ / 2);
     for (int i = 0; i < ps.size(); ++i) {
       ps.setPosition(i, Eigen::Vector3d::Zero());
-      const double vx = component(rng_), vy = component(rng_), vz = component(rng_);
+      const double h = amplitude_ / 2;
+      const double vx = rng_.uniform(-h, h), vy = rng_.uniform(-h, h), vz = rng_.uniform(-h, h);
       ps.setVelocity(i, {vx, vy, vz});
     }
   }
@@ -115,7 +113,7 @@ class ExplosionDemo : public ParticleDemo {
   double nextExplosion_ = 0, lastExplosion_ = 0;
   bool exploded_ = false;
   std::array<render::Vec3f, 700> stars_;
-  std::mt19937_64 rng_;
+  sim::Random rng_;
 };
 
 }  // namespace

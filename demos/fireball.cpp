@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <random>
 
 #include "demos/drawing.h"
 #include "demos/field_drawing.h"
 #include "demos/particle_demo.h"
 #include "io/mesh_io.h"
 #include "sim/forces.h"
+#include "sim/random.h"
 #include "sim/spring_system.h"
 
 namespace opensim::demos {
@@ -28,15 +28,9 @@ class FireballDemo : public ParticleDemo {
     // The listing starts them at rest: they would all fall through the centre at once and
     // the ball would only breathe. A random velocity each (uniform in a ball of radius
     // `speed`, seeded) puts them out of step, so the ball churns about its centre.
-    std::mt19937_64 rng(std::uint64_t(p.integer("seed")));
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    sim::Random rng(std::uint64_t(p.integer("seed")));
     const double speed = p.real("speed");
-    for (int i = 0; i < ps.size(); ++i) {
-      Eigen::Vector3d v;
-      do v = {unit(rng), unit(rng), unit(rng)};  // uniform in the unit ball
-      while (v.squaredNorm() > 1.0);
-      ps.setVelocity(i, speed * v);
-    }
+    for (int i = 0; i < ps.size(); ++i) ps.setVelocity(i, speed * rng.inSphere());
 
     // voxel.setSize(10,10,10); setVoxelSize(20,20,20); setOrigen(-100,-100,-100);
     // voxel.createCentricVectors(10)

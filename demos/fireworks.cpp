@@ -5,12 +5,12 @@
 // item 6); here the lifetime falls at `fade` per SIMULATED second (0.3 = 0.01 per 1/30 s).
 #include <array>
 #include <cmath>
-#include <random>
 
 #include "demos/drawing.h"
 #include "demos/error_measures.h"
 #include "demos/particle_demo.h"
 #include "sim/forces.h"
+#include "sim/random.h"
 
 namespace opensim::demos {
 namespace {
@@ -122,12 +122,12 @@ class FireworksDemo : public ParticleDemo {
   // them), position at the origin, lifetime rand()/RAND_MAX in [0, 1].
   void initialize(int i) {
     auto& ps = sim_.particles();
-    std::uniform_int_distribution<int> side(0, spreadXZ_ - 1), up(0, rise_ - 1);
     const int half = spreadXZ_ / 2;  // integer, as in rand() % 10 - 5
-    const int vx = side(rng_) - half, vy = up(rng_), vz = side(rng_) - half;
+    const auto vx = rng_.uniformInt(0, spreadXZ_ - 1) - half, vy = rng_.uniformInt(0, rise_ - 1),
+               vz = rng_.uniformInt(0, spreadXZ_ - 1) - half;
     ps.setPosition(i, Eigen::Vector3d::Zero());
     ps.setVelocity(i, {double(vx), double(vy), double(vz)});
-    ps.setLifetime(i, std::uniform_real_distribution<double>(0, 1)(rng_));
+    ps.setLifetime(i, rng_.uniform());
     bornAt_.resize(size_t(ps.size()));
     bornVelocity_.resize(size_t(ps.size()));
     bornAt_[size_t(i)] = time();
@@ -147,7 +147,7 @@ class FireworksDemo : public ParticleDemo {
 
   double fade_, g_;
   int spreadXZ_, rise_;
-  std::mt19937_64 rng_;
+  sim::Random rng_;
   std::vector<double> bornAt_;  // each spark's last birth: time and velocity
   std::vector<Eigen::Vector3d> bornVelocity_;
 };

@@ -4,12 +4,12 @@
 // sun or escapes (the thesis's figure 5.1.2): `--set speed=...`.
 #include <array>
 #include <cmath>
-#include <random>
 
 #include "demos/drawing.h"
 #include "demos/error_measures.h"
 #include "demos/particle_demo.h"
 #include "sim/forces.h"
+#include "sim/random.h"
 
 namespace opensim::demos {
 namespace {
@@ -72,10 +72,8 @@ class PlanetsDemo : public ParticleDemo {
     describeOrbit(p.real("G"));
     initialEnergy_ = sim_.kineticEnergy() + sim_.potentialEnergy();
     startDistance_ = p.real("distance");
-    std::mt19937 rng(7);  // the star field is decoration: a fixed seed
-    std::normal_distribution<float> gauss;
-    for (auto& s : stars_)
-      s = 600.0f * render::Vec3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    sim::Random rng(7);  // the star field is decoration: a fixed seed
+    for (auto& s : stars_) s = 600.0f * rng.onSphere().cast<float>();
     record();
   }
 

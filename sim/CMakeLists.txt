@@ -12,6 +12,7 @@ add_library(opensim_sim
   mesh.cpp
   ode_solver.cpp
   particle_system.cpp
+  random.cpp
   simulation.cpp
   spring.cpp
   spring_system.cpp
@@ -20,3 +21,7 @@ add_library(opensim_sim
 add_library(opensim::sim ALIAS opensim_sim)
 target_include_directories(opensim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(opensim_sim PUBLIC Eigen3::Eigen PRIVATE opensim_warnings)
+# The random numbers must be the same bits everywhere: no fused multiply-add contraction.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(random.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+endif()

@@ -6,7 +6,6 @@
 
 #include <cstdio>
 #include <map>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -14,6 +13,7 @@
 #include "sim/forces.h"
 #include "sim/integrator.h"
 #include "sim/mesh.h"
+#include "sim/random.h"
 #include "sim/spring_system.h"
 
 namespace {
@@ -67,10 +67,9 @@ struct CoulombScene {
   bench::FlatState flat;
 
   explicit CoulombScene(int n) {
-    std::mt19937 rng(1);
-    std::uniform_real_distribution<double> u(-100.0, 100.0);
+    sim::Random rng(1);
     for (int i = 0; i < n; ++i)
-      system.add({u(rng), u(rng), u(rng)}, Eigen::Vector3d::Zero(), 1.0, 1.0);
+      system.add(rng.inBox({-100, -100, -100}, {100, 100, 100}), Eigen::Vector3d::Zero(), 1.0, 1.0);
     forces.add<sim::PairwiseCoulomb>(200.0);
     flat = ClothScene::flatten(system);
   }

@@ -6,6 +6,7 @@ add_executable(opensim_sim_tests
   integrator_test.cpp
   mesh_io_test.cpp
   mesh_test.cpp
+  random_test.cpp
   simulation_test.cpp
   voxel_grid_test.cpp
 )
