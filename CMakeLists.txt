@@ -13,6 +13,10 @@ endif()
 
 option(OPENSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OPENSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(OPENSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments every library)" OFF)
+if(OPENSIM_FUZZ)
+  include(fuzz/instrument.cmake)
+endif()
 
 # Where the program finds shaders and assets when run from the build tree.
 set(OPENSIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -40,4 +44,7 @@ if(OPENSIM_BUILD_TESTS)
 endif()
 if(OPENSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(OPENSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()

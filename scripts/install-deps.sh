@@ -13,6 +13,7 @@ packages=(
   libboost-dev                                    # odeint, the integrator peer
   openimageio-tools                               # idiff, the image-compare peer
   gnuplot-nox                                     # work-precision plots
+  clang clang-format libmuparser-dev libtomlplusplus-dev  # fuzz/ (libFuzzer), check-format.sh
 )
 missing=()
 for p in "${packages[@]}"; do

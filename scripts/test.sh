@@ -1,8 +1,15 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds (Release preset) and runs the whole test suite.
+# Installs what is missing, builds and runs the whole test suite twice: the Release preset,
+# then the debug preset under ASan/UBSan with leak detection (CMakePresets.json; leaks inside
+# third-party libraries are suppressed by tests/sanitizers/lsan.supp, nothing else). Under
+# the sanitizers the tests labelled `heavy` run lighter workloads (OPENSIM_SANITIZED=1).
+# Arguments go to both ctest runs; OPENSIM_TEST_PASSES="release" skips the sanitizer pass.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-cmake --preset release
-cmake --build --preset release --parallel "$(nproc)"
-ctest --preset release --parallel "$(nproc)" "$@"
+for pass in ${OPENSIM_TEST_PASSES:-release debug}; do
+  echo "test.sh: $pass pass"
+  cmake --preset "$pass"
+  cmake --build --preset "$pass" --parallel "$(nproc)"
+  ctest --preset "$pass" --parallel "$(nproc)" "$@"
+done

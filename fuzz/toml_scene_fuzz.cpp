@@ -1,0 +1,51 @@
+// The scene format's first stage: TOML text through toml++ (the parser the scene/ layer is
+// built on), then every value read the way a scene loader reads it. Allowed outcomes: a
+// table, or toml::parse_error with a source position inside the input.
+// To fuzz the project's loader once scene/ is on main, replace loadScene() below with it.
+#include <toml++/toml.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <sstream>
+#include <string_view>
+
+#include "fuzz/fuzz_input.h"
+
+namespace {
+
+void readEverything(const toml::node& node) {
+  if (const toml::table* t = node.as_table()) {
+    t->for_each([](const toml::key& key, const toml::node& value) {
+      (void)key.source();
+      readEverything(value);
+    });
+  } else if (const toml::array* a = node.as_array()) {
+    for (const toml::node& element : *a) readEverything(element);
+  } else {
+    (void)node.value<double>();
+    (void)node.value<std::int64_t>();
+    (void)node.value<std::string_view>();
+    (void)node.value<bool>();
+  }
+}
+
+void loadScene(std::string_view text) {
+  const toml::table table = toml::parse(text, "scene.toml");
+  readEverything(table);
+  std::ostringstream out;
+  out << table;  // writing it back, as a scene dump would
+  const toml::table again = toml::parse(out.str(), "scene.toml (written back)");
+  (void)again;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text = opensim::fuzz::asText(data, size);
+  try {
+    loadScene(text);
+  } catch (const toml::parse_error& e) {
+    if (e.source().begin.line == 0 || e.description().empty()) std::abort();
+  }
+  return 0;
+}
