@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(OpenSIM VERSION 0.1.0 LANGUAGES C CXX)
+project(OpenSIM VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Particle systems from the thesis, simulated and rendered off-screen")
 
 # Layers, each a folder and a target; dependencies point one way:
 #   demos (opensim program) -> render -> io -> sim (Eigen only)
@@ -11,11 +12,21 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(OPENSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(OPENSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The core alone: sim/ (and analysis/, which needs nothing more) with Eigen and nothing else.
+option(OPENSIM_SIM_ONLY "Build only the Eigen-only layers (no GL, FFmpeg, assimp, CLI11)" OFF)
+# Tests and benchmarks only when OpenSIM is the project being built, not when a consumer
+# pulls it in with add_subdirectory or FetchContent.
+set(_opensim_dev ${PROJECT_IS_TOP_LEVEL})
+if(OPENSIM_SIM_ONLY)
+  set(_opensim_dev OFF)  # the suites link the GL and mesh layers
+endif()
+option(OPENSIM_BUILD_TESTS "Build the GoogleTest suite" ${_opensim_dev})
+option(OPENSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${_opensim_dev})
+option(OPENSIM_INSTALL "Add install rules, the CMake package and pkg-config files" ${PROJECT_IS_TOP_LEVEL})
 
-# Where the program finds shaders and assets when run from the build tree.
-set(OPENSIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(OpenSIMInstall)
+include(OpenSIMVersion)
 
 add_library(opensim_warnings INTERFACE)
 target_compile_options(opensim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -25,14 +36,17 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(PkgConfig REQUIRED)
 
 add_subdirectory(sim)
 add_subdirectory(analysis)
-add_subdirectory(io)
-add_subdirectory(render)
-add_subdirectory(demos)
-add_subdirectory(tools)
+if(NOT OPENSIM_SIM_ONLY)
+  find_package(PkgConfig REQUIRED)
+  add_subdirectory(io)
+  add_subdirectory(render)
+  add_subdirectory(demos)
+  add_subdirectory(tools)
+endif()
+opensim_install_package()
 
 if(OPENSIM_BUILD_TESTS)
   enable_testing()

@@ -12,5 +12,6 @@ add_library(opensim_analysis
   tunnelling.cpp
 )
 add_library(opensim::analysis ALIAS opensim_analysis)
-target_include_directories(opensim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(opensim_analysis PUBLIC opensim::sim PRIVATE opensim_warnings)
+target_include_directories(opensim_analysis PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(opensim_analysis PUBLIC opensim::sim PRIVATE $<BUILD_INTERFACE:opensim_warnings>)
+opensim_install_layer(opensim_analysis analysis LAYERS sim)

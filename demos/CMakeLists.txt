@@ -7,12 +7,23 @@ list(REMOVE_ITEM demo_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 
 add_library(opensim_demos ${demo_sources})
 add_library(opensim::demos ALIAS opensim_demos)
-target_include_directories(opensim_demos PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(opensim_demos PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(opensim_demos PUBLIC opensim::render opensim::io opensim::analysis opensim::sim CLI11::CLI11
-                      PRIVATE opensim_warnings)
-target_compile_definitions(opensim_demos PRIVATE
-  OPENSIM_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets"
-  OPENSIM_SOURCE_SHADERS="${PROJECT_SOURCE_DIR}/shaders")
+                      PRIVATE $<BUILD_INTERFACE:opensim_warnings>)
+# The build tree's programs find the source's shaders and assets through this file (see
+# locateDataFolder); installed ones through share/opensim. No source path is compiled in.
+file(WRITE ${CMAKE_BINARY_DIR}/opensim-source-dir.txt "${PROJECT_SOURCE_DIR}\n")
 
 add_executable(opensim main.cpp)
-target_link_libraries(opensim PRIVATE opensim::demos opensim_warnings)
+target_link_libraries(opensim PRIVATE opensim::demos opensim_version opensim_warnings)
+opensim_install_layer(opensim_demos demos LAYERS render io analysis sim FIND "find_dependency(CLI11)")
+if(OPENSIM_INSTALL)
+  # The program and what it reads at run time: share/opensim/{shaders,assets,scenes}.
+  install(TARGETS opensim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT demos)
+  foreach(data shaders assets scenes)
+    if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/${data})
+      install(DIRECTORY ${PROJECT_SOURCE_DIR}/${data} DESTINATION ${OPENSIM_INSTALL_DATADIR}
+              COMPONENT demos)
+    endif()
+  endforeach()
+endif()

@@ -7,16 +7,13 @@
 
 #include "analysis/files.h"
 #include "analysis/report.h"
+#include "demos/demo.h"
 #include "demos/solver_choice.h"
 
 namespace opensim::demos {
 
 std::filesystem::path defaultAccuracyFolder() {
-#ifdef OPENSIM_SOURCE_ASSETS
-  return std::filesystem::path(OPENSIM_SOURCE_ASSETS).parent_path() / "docs" / "accuracy";
-#else
-  return std::filesystem::path("docs") / "accuracy";
-#endif
+  return locateDataFolder("docs", nullptr, "accuracy") / "accuracy";  // the source tree's
 }
 
 int runAccuracyBench(const AccuracyCommandArgs& args, std::ostream& out, std::ostream& err) {

@@ -32,11 +32,18 @@ struct Overlays {
   static Overlays parse(const std::string& list);
 };
 
+// A folder of the program's data (assets, shaders...): $<envVar> if set; else, from the
+// executable's folder upwards, <dir>/share/opensim/<name> (installed), <dir>/<name>, or the
+// source tree named in <dir>/opensim-source-dir.txt (written by CMake into the build tree),
+// the first that holds `probe`. None: the installed location, for the error to name.
+std::filesystem::path locateDataFolder(const std::string& name, const char* envVar,
+                                       const std::filesystem::path& probe);
+
 // Where assets live; a missing file is reported with the command that regenerates it.
 class Assets {
  public:
   explicit Assets(std::filesystem::path root);
-  // Finds the assets folder: $OPENSIM_ASSETS, then beside the executable, then the source tree.
+  // Finds the assets folder: locateDataFolder("assets", "OPENSIM_ASSETS", "meshes").
   static Assets locate();
   std::filesystem::path file(const std::string& relative) const;  // throws if missing
   const std::filesystem::path& root() const { return root_; }

@@ -1,12 +1,9 @@
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <unistd.h>
 
 #include "demos/demo.h"
-
-#ifndef OPENSIM_SOURCE_ASSETS
-#define OPENSIM_SOURCE_ASSETS ""
-#endif
 
 namespace opensim::demos {
 namespace fs = std::filesystem;
@@ -31,15 +28,27 @@ Overlays Overlays::parse(const std::string& list) {
 
 Assets::Assets(fs::path root) : root_(std::move(root)) {}
 
-Assets Assets::locate() {
-  if (const char* env = std::getenv("OPENSIM_ASSETS"); env && *env) return Assets(env);
+fs::path locateDataFolder(const std::string& name, const char* envVar, const fs::path& probe) {
+  if (const char* env = envVar ? std::getenv(envVar) : nullptr; env && *env) return env;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  for (fs::path dir = exe.parent_path(); !ec && !dir.empty() && dir != dir.root_path();
-       dir = dir.parent_path()) {
-    if (fs::is_directory(dir / "assets" / "meshes", ec)) return Assets(dir / "assets");
+  if (ec) return fs::path("share") / "opensim" / name;
+  for (fs::path dir = exe.parent_path(); !dir.empty(); dir = dir.parent_path()) {
+    std::vector<fs::path> candidates = {dir / "share" / "opensim" / name, dir / name};
+    if (std::ifstream marker(dir / "opensim-source-dir.txt"); marker) {
+      std::string source;
+      std::getline(marker, source);
+      candidates.push_back(fs::path(source) / name);
+    }
+    for (const fs::path& c : candidates)
+      if (fs::exists(c / probe, ec)) return c;
+    if (dir == dir.root_path()) break;
   }
-  return Assets(OPENSIM_SOURCE_ASSETS);
+  return exe.parent_path().parent_path() / "share" / "opensim" / name;
+}
+
+Assets Assets::locate() {
+  return Assets(locateDataFolder("assets", "OPENSIM_ASSETS", "meshes"));
 }
 
 fs::path Assets::file(const std::string& relative) const {

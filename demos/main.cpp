@@ -12,6 +12,8 @@
 #include "demos/demo.h"
 #include "demos/render_job.h"
 #include "demos/solver_choice.h"
+#include "opensim/version.h"
+#include "render/context.h"
 
 namespace od = opensim::demos;
 
@@ -178,10 +180,27 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
   return failures ? 1 : 0;
 }
 
+// `opensim --version`: release, source commit, and the GL backends (which one auto takes).
+std::string versionText() {
+  namespace r = opensim::render;
+  std::string text = "opensim " OPENSIM_VERSION " (commit " OPENSIM_COMMIT ")\nGL backends:";
+  for (r::GlBackend b : r::glBackends()) text += " " + std::string(r::glBackendName(b));
+  try {
+    r::OffscreenContext probe({16, 16, 1});
+    text += "; auto uses " + std::string(r::glBackendName(probe.backend())) + " (" +
+            probe.glRenderer() + ")";
+  } catch (const std::exception& e) {
+    text += std::string("; auto finds none that works: ") + e.what();
+  }
+  return text;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"OpenSIM: particle-system demos from the thesis, rendered off-screen"};
+  CLI::App app{"OpenSIM " OPENSIM_VERSION
+               ": particle-system demos from the thesis, rendered off-screen"};
+  app.set_version_flag("--version", versionText);
   app.require_subcommand(1);
   int exitCode = 0;
 
@@ -217,6 +236,9 @@ int main(int argc, char** argv) {
   bool noVideo = false;
   render->add_flag("--no-video", noVideo, "Write PNGs only");
   render->add_option("--shaders", options.shaders, "Shader folder (default: located)");
+  std::string gl = "auto";
+  render->add_option("--gl", gl, "GL context: auto (the first that works: see --version), "
+                                 "egl or osmesa")->capture_default_str();
   std::vector<std::string> tolerance;  // checked by parseTolerance: a bad value is named
   render->add_option("--tolerance", tolerance,
                      "Choose each demo's integrator and sub-steps: the cheapest whose error "
@@ -226,6 +248,7 @@ int main(int argc, char** argv) {
       ->take_all();
   render->callback([&] {
     if (seconds > 0) options.seconds = seconds;
+    options.gl = opensim::render::parseGlBackend(gl);
     options.video = !noVideo;
     exitCode = runRender(names, options, show, stills, tolerance);
   });

@@ -15,10 +15,6 @@
 #include "render/renderer.h"
 #include "render/image/image.h"
 
-#ifndef OPENSIM_SOURCE_SHADERS
-#define OPENSIM_SOURCE_SHADERS ""
-#endif
-
 namespace opensim::demos {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -107,15 +103,7 @@ void checkSettings(const std::vector<const DemoInfo*>& demos,
 }
 
 fs::path locateShaders() {
-  if (const char* env = std::getenv("OPENSIM_SHADERS"); env && *env) return env;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  for (fs::path dir = exe.parent_path(); !ec && !dir.empty() && dir != dir.root_path();
-       dir = dir.parent_path()) {
-    if (fs::is_directory(dir / "shaders", ec) && fs::exists(dir / "shaders" / "mesh.vert", ec))
-      return dir / "shaders";
-  }
-  return OPENSIM_SOURCE_SHADERS;
+  return locateDataFolder("shaders", "OPENSIM_SHADERS", "mesh.vert");
 }
 
 std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
@@ -123,7 +111,9 @@ std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
   fs::create_directories(options.out);
   const Assets assets = Assets::locate();
   render::installInterruptHandlers();
-  render::OffscreenContext context({options.width, options.height, options.samples});
+  render::ContextOptions contextOptions{options.width, options.height, options.samples};
+  contextOptions.backend = options.gl;
+  render::OffscreenContext context(contextOptions);
   render::Renderer renderer(context,
                             options.shaders.empty() ? locateShaders() : options.shaders);
   Progress progress;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "demos/demo.h"
+#include "render/context.h"
 
 namespace opensim::demos {
 
@@ -23,6 +24,7 @@ struct RenderOptions {
   bool everyFrame = false;                        // a PNG for every frame
   bool video = true;
   std::filesystem::path shaders;  // default: located like the assets
+  render::GlBackend gl = render::GlBackend::Auto;  // --gl
 };
 
 struct DemoResult {
@@ -48,7 +50,7 @@ std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
 // Writes out/index.html showing every rendered demo's video and stills (atomically).
 void writeIndexPage(const std::filesystem::path& out, const std::vector<DemoResult>& results);
 
-// The shaders folder: $OPENSIM_SHADERS, beside the executable, or the source tree.
+// The shaders folder: locateDataFolder("shaders", "OPENSIM_SHADERS", "mesh.vert").
 std::filesystem::path locateShaders();
 
 }  // namespace opensim::demos

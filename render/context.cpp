@@ -1,20 +1,58 @@
 #include "render/context.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <string>
+#include <string_view>
+#include <tuple>
+#include <utility>
 #include <vector>
 
+#include "render/context_platform.h"
 #include "render/gl.h"
 
-// Debian's GLEW is built for GLX and fetches every entry point through glXGetProcAddressARB.
-// Defining that symbol here (it lands in the executable, which the dynamic linker searches
-// first) routes GLEW to OSMesa's loader, so no X display is ever needed.
+namespace opensim::render {
+namespace {
+
+// The platform whose context was made current last: GLEW's loader (below) asks it.
+thread_local const GlPlatform* loaderPlatform = nullptr;
+
+}  // namespace
+}  // namespace opensim::render
+
+// Debian's GLEW fetches every entry point through glXGetProcAddressARB. Defining that symbol
+// here (it lands in the executable, which the dynamic linker searches first) routes GLEW to
+// the current platform's loader. There is no GLX: its functions are not found (EGL's loader
+// would hand out stubs for any name, and GLEW would then call into libGLX without a display).
 extern "C" void (*glXGetProcAddressARB(const GLubyte* name))() {
-  return reinterpret_cast<void (*)()>(OSMesaGetProcAddress(reinterpret_cast<const char*>(name)));
+  const auto* platform = opensim::render::loaderPlatform;
+  const char* text = reinterpret_cast<const char*>(name);
+  if (!platform || std::string_view(text).starts_with("glX")) return nullptr;
+  return platform->procAddress(text);
 }
 
 namespace opensim::render {
 namespace {
+
+// The names of --gl.
+constexpr std::pair<GlBackend, std::string_view> kBackendNames[] = {
+    {GlBackend::Auto, "auto"}, {GlBackend::Egl, "egl"}, {GlBackend::OSMesa, "osmesa"}};
+
+// The backends built in and how each makes its context. Auto tries them in this order: EGL
+// first, as Mesa 25.1 removed OSMesa.
+struct BackendEntry {
+  GlBackend backend;
+  std::unique_ptr<GlPlatform> (*make)(int glMajor, int glMinor);
+};
+const std::vector<BackendEntry>& backendTable() {
+  static const std::vector<BackendEntry> table = {
+      {GlBackend::Egl, makeEglPlatform},
+#ifdef OPENSIM_HAVE_OSMESA
+      {GlBackend::OSMesa, makeOsmesaPlatform},
+#endif
+  };
+  return table;
+}
 
 std::string sizeText(int w, int h) {
   return std::to_string(w) + "x" + std::to_string(h);
@@ -32,35 +70,82 @@ GLuint makeRenderbuffer(GLenum format, int samples, int w, int h) {
   return rb;
 }
 
+// The platform for `wanted` (Auto: $OPENSIM_GL, else the first that works).
+std::pair<GlBackend, std::unique_ptr<GlPlatform>> makePlatform(GlBackend wanted, int major,
+                                                                int minor) {
+  if (wanted == GlBackend::Auto) {
+    if (const char* env = std::getenv("OPENSIM_GL"); env && *env) wanted = parseGlBackend(env);
+  }
+  std::string reasons;
+  for (const BackendEntry& entry : backendTable()) {
+    if (wanted != GlBackend::Auto && wanted != entry.backend) continue;
+    try {
+      return {entry.backend, entry.make(major, minor)};
+    } catch (const RenderError& e) {
+      if (wanted != GlBackend::Auto) throw;
+      reasons += "\n  " + std::string(glBackendName(entry.backend)) + ": " + e.what();
+    }
+  }
+  if (wanted != GlBackend::Auto) {
+    throw RenderError("--gl " + std::string(glBackendName(wanted)) +
+                      ": this build has no such backend (OSMesa was not found when it was "
+                      "configured); use --gl egl");
+  }
+  throw RenderError("no GL backend could make a context:" + reasons);
+}
+
 }  // namespace
 
+std::string_view glBackendName(GlBackend backend) {
+  for (const auto& [b, name] : kBackendNames)
+    if (b == backend) return name;
+  return "?";
+}
+
+GlBackend parseGlBackend(std::string_view name) {
+  std::string valid;
+  for (const auto& [b, n] : kBackendNames) {
+    if (n == name) return b;
+    valid += (valid.empty() ? "" : ", ") + std::string(n);
+  }
+  throw RenderError("--gl: unknown backend '" + std::string(name) + "'; valid: " + valid);
+}
+
+const std::vector<GlBackend>& glBackends() {
+  static const std::vector<GlBackend> list = [] {
+    std::vector<GlBackend> out;
+    for (const BackendEntry& e : backendTable()) out.push_back(e.backend);
+    return out;
+  }();
+  return list;
+}
+
 struct OffscreenContext::State {
-  OSMesaContext osmesa = nullptr;
-  std::vector<unsigned char> dummyBuffer = std::vector<unsigned char>(4 * 4 * 4);
+  GlBackend backend = GlBackend::Auto;
+  std::unique_ptr<GlPlatform> platform;
   int width = 0, height = 0, samples = 1;
   GLuint msaaFbo = 0, msaaColor = 0, msaaDepth = 0;
   GLuint resolveFbo = 0, resolveColor = 0, resolveDepth = 0;
 
   void makeCurrent() {
-    // OSMesa needs a buffer to bind; frames go to our framebuffer objects, so a tiny one.
-    if (!OSMesaMakeCurrent(osmesa, dummyBuffer.data(), GL_UNSIGNED_BYTE, 4, 4)) {
-      throw RenderError("OSMesaMakeCurrent failed: cannot make the off-screen context current");
-    }
+    platform->makeCurrent();
+    loaderPlatform = platform.get();
   }
 
   ~State() {
-    if (!osmesa) return;
-    if (OSMesaGetCurrentContext() != osmesa) {
-      OSMesaMakeCurrent(osmesa, dummyBuffer.data(), GL_UNSIGNED_BYTE, 4, 4);
-    }
+    if (!platform) return;
     if (resolveFbo) {  // GL objects exist only once GLEW succeeded
-      const GLuint fbos[] = {msaaFbo, resolveFbo};
-      const GLuint rbs[] = {msaaColor, msaaDepth, resolveColor, resolveDepth};
-      glDeleteFramebuffers(2, fbos);
-      glDeleteRenderbuffers(4, rbs);
+      try {
+        if (!platform->isCurrent()) platform->makeCurrent();
+        const GLuint fbos[] = {msaaFbo, resolveFbo};
+        const GLuint rbs[] = {msaaColor, msaaDepth, resolveColor, resolveDepth};
+        glDeleteFramebuffers(2, fbos);
+        glDeleteRenderbuffers(4, rbs);
+      } catch (const RenderError&) {
+        // Cannot be made current: the context's objects go with it.
+      }
     }
-    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-    OSMesaDestroyContext(osmesa);
+    if (loaderPlatform == platform.get()) loaderPlatform = nullptr;
   }
 };
 
@@ -75,37 +160,23 @@ OffscreenContext::OffscreenContext(const ContextOptions& options)
     throw RenderError("off-screen context: samples = " + std::to_string(options.samples) +
                       ", expected 1 (no MSAA) or more");
   }
-  const int attribs[] = {OSMESA_FORMAT,
-                         OSMESA_RGBA,
-                         OSMESA_DEPTH_BITS,
-                         0,
-                         OSMESA_PROFILE,
-                         OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION,
-                         options.glMajor,
-                         OSMESA_CONTEXT_MINOR_VERSION,
-                         options.glMinor,
-                         0};
-  state_->osmesa = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!state_->osmesa) {
-    throw RenderError("OSMesa could not create an OpenGL " + std::to_string(options.glMajor) + "." +
-                      std::to_string(options.glMinor) +
-                      " core-profile context (is Mesa's llvmpipe installed and the version "
-                      "supported?)");
-  }
+  std::tie(state_->backend, state_->platform) =
+      makePlatform(options.backend, options.glMajor, options.glMinor);
+  const std::string via(glBackendName(state_->backend));
   state_->makeCurrent();
   glewExperimental = GL_TRUE;
   const GLenum glewStatus = glewInit();
   // GLEW also probes GLX, which has no display here; the GL part is what counts.
-  if (glewStatus != GLEW_OK && glewStatus != GLEW_ERROR_GLX_VERSION_11_ONLY) {
-    throw RenderError(std::string("GLEW could not load GL entry points through OSMesa: ") +
+  if (glewStatus != GLEW_OK && glewStatus != GLEW_ERROR_GLX_VERSION_11_ONLY &&
+      glewStatus != GLEW_ERROR_NO_GLX_DISPLAY) {
+    throw RenderError("GLEW could not load GL entry points through " + via + ": " +
                       reinterpret_cast<const char*>(glewGetErrorString(glewStatus)));
   }
   const GLubyte* renderer = glGetString(GL_RENDERER);
   if (!renderer || !GLEW_VERSION_3_3) {
-    throw RenderError(
-        "the OSMesa context does not offer OpenGL 3.3 core (check that libOSMesa is linked "
-        "before libGL)");
+    throw RenderError("the " + via +
+                      " context does not offer OpenGL 3.3 core (with OSMesa: check that "
+                      "libOSMesa is linked before libGL)");
   }
   glGetError();  // GLEW's probing may leave GL_INVALID_ENUM behind in core profiles
 
@@ -163,6 +234,13 @@ int OffscreenContext::samples() const {
 }
 void OffscreenContext::makeCurrent() {
   state_->makeCurrent();
+}
+GlBackend OffscreenContext::backend() const {
+  return state_->backend;
+}
+std::string OffscreenContext::glRenderer() const {
+  const auto* text = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  return text ? text : "";
 }
 unsigned OffscreenContext::drawFramebuffer() const {
   return state_->samples > 1 ? state_->msaaFbo : state_->resolveFbo;

@@ -1,9 +1,6 @@
-// Internal: GL through GLEW, context through OSMesa. GLEW must come first; osmesa.h expects
-// GLAPI to be defined (GLEW undefines it at the end of glew.h).
+// Internal: GL through GLEW. Debian's GLEW is built for GLX and loads every entry point
+// through glXGetProcAddressARB, which render/context.cpp routes to the current platform's
+// loader (eglGetProcAddress or OSMesaGetProcAddress), so no X display is ever needed.
 #pragma once
 
 #include <GL/glew.h>
-#ifndef GLAPI
-#define GLAPI extern
-#endif
-#include <GL/osmesa.h>

@@ -18,5 +18,6 @@ add_library(opensim_sim
   voxel_fields.cpp
 )
 add_library(opensim::sim ALIAS opensim_sim)
-target_include_directories(opensim_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(opensim_sim PUBLIC Eigen3::Eigen PRIVATE opensim_warnings)
+target_include_directories(opensim_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(opensim_sim PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:opensim_warnings>)
+opensim_install_layer(opensim_sim sim FIND "find_dependency(Eigen3 3.4 NO_MODULE)" PC_REQUIRES eigen3)

@@ -1,5 +1,5 @@
-# The bare baseline calls GL itself: OSMesa first (GL 1.1 functions), then GLEW.
-pkg_check_modules(BENCH_OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# The bare baseline calls GL itself: OSMesa first (GL 1.1 functions) when the build has it,
+# then GLEW.
 pkg_check_modules(BENCH_GLEW REQUIRED IMPORTED_TARGET glew)
 
 add_executable(opensim_render_bench
@@ -7,7 +7,7 @@ add_executable(opensim_render_bench
   bench_scenes.cpp
   bare_sprites.cpp
 )
-target_link_libraries(opensim_render_bench PRIVATE opensim::render PkgConfig::BENCH_OSMESA
+target_link_libraries(opensim_render_bench PRIVATE opensim::render $<TARGET_NAME_IF_EXISTS:PkgConfig::OSMESA>
                       PkgConfig::BENCH_GLEW benchmark::benchmark opensim_warnings)
 target_compile_definitions(opensim_render_bench PRIVATE
   OPENSIM_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
