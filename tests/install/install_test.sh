@@ -48,13 +48,14 @@ sim-without-gl)
   hide configure "$work/sim-without-gl" -S "$consumer" -DCMAKE_PREFIX_PATH="$prefix" "${hidden[@]}"
   cmake --build "$work/sim-without-gl"
   "$work/sim-without-gl/consumer"
-  # ... while the same hiding does stop the GL layer (so the hiding is real).
+  # ... while the GL layer, with pkg-config itself left but its modules hidden, is not
+  # found, and says what it needs (so the hiding is real).
   if hide configure "$work/render-without-gl" -S "$consumer" -DCMAKE_PREFIX_PATH="$prefix" \
-       "${hidden[@]}" -DOPENSIM_COMPONENTS=render >"$work/render-without-gl.log" 2>&1; then
-    fail "find_package(OpenSIM COMPONENTS render) succeeded with pkg-config hidden"
+       -DOPENSIM_COMPONENTS=render >"$work/render-without-gl.log" 2>&1; then
+    fail "find_package(OpenSIM COMPONENTS render) succeeded with pkg-config modules hidden"
   fi
-  grep -q "OpenSIM.*PkgConfig\|PkgConfig.*OpenSIM" "$work/render-without-gl.log" ||
-    fail "the failure does not say OpenSIM's render layer needs PkgConfig"
+  grep -q "OpenSIM needs the pkg-config modules" "$work/render-without-gl.log" ||
+    fail "the failure does not say which pkg-config modules OpenSIM's render layer needs"
   ;;
 pkg-config)
   flags=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs opensim-sim)
@@ -72,8 +73,8 @@ program-elsewhere)
   if grep -qF "$src" "$moved/bin/opensim"; then fail "bin/opensim contains the source path $src"; fi
   (cd "$cwd" && env -i PATH=/usr/bin:/bin HOME="$cwd" "$moved/bin/opensim" render rope \
      --seconds 1 --out renders)
-  [ -s "$cwd/renders/rope.mp4" ] || fail "no renders/rope.mp4"
-  ls "$cwd"/renders/rope*.png >/dev/null 2>&1 || fail "no rope stills"
+  [ -s "$cwd/renders/rope/rope.mp4" ] || fail "no renders/rope/rope.mp4"
+  ls "$cwd"/renders/rope/rope_*.png >/dev/null 2>&1 || fail "no rope stills"
   ;;
 add-subdirectory)
   configure "$work/add-subdirectory" -S "$consumer" -DOPENSIM_SOURCE="$src"
