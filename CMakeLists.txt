@@ -3,6 +3,7 @@ project(OpenSIM VERSION 0.1.0 LANGUAGES C CXX)
 
 # Layers, each a folder and a target; dependencies point one way:
 #   demos (opensim program) -> render -> io -> sim (Eigen only)
+#   base (output files, std + POSIX) under all of them
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -27,6 +28,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 
+add_subdirectory(base)
 add_subdirectory(sim)
 add_subdirectory(analysis)
 add_subdirectory(io)

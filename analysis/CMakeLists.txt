@@ -13,4 +13,4 @@ add_library(opensim_analysis
 )
 add_library(opensim::analysis ALIAS opensim_analysis)
 target_include_directories(opensim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(opensim_analysis PUBLIC opensim::sim PRIVATE opensim_warnings)
+target_link_libraries(opensim_analysis PUBLIC opensim::sim opensim::base PRIVATE opensim_warnings)

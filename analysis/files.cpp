@@ -4,30 +4,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
 
 namespace opensim::analysis {
 namespace fs = std::filesystem;
-
-void writeFileAtomic(const fs::path& path, const std::string& text) {
-  fs::path temporary = path;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open " + temporary.string() + " for writing");
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::error_code ec;
-  fs::rename(temporary, path, ec);
-  if (ec) {
-    throw std::runtime_error("cannot rename " + temporary.string() + " to " + path.string() + ": " +
-                             ec.message());
-  }
-}
 
 std::string number(double value, const char* format) {
   if (std::isnan(value)) return "nan";
@@ -133,9 +116,15 @@ void plotWorkPrecision(const HardCase& hardCase, std::span<const SweepPoint> poi
     throw std::runtime_error("gnuplot failed on " + (dir / (name + ".gp")).string() + ": " +
                              messages);
   }
+  // gnuplot writes the picture itself; it reaches its final name through the output writer.
+  const fs::path drawn = dir / (name + ".png.tmp");
+  std::ifstream in(drawn, std::ios::binary);
+  if (!in) throw std::runtime_error("gnuplot wrote no " + drawn.string());
+  const std::string png{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  in.close();
   std::error_code ec;
-  fs::rename(dir / (name + ".png.tmp"), dir / (name + ".png"), ec);
-  if (ec) throw std::runtime_error("gnuplot wrote no " + (dir / (name + ".png.tmp")).string());
+  fs::remove(drawn, ec);
+  writeFileAtomic(dir / (name + ".png"), png);
 }
 
 }  // namespace opensim::analysis

@@ -1,4 +1,4 @@
-// Small output helpers of the report: atomic text files, number formatting, CSV fields and
+// Small output helpers of the report: number formatting, CSV fields and
 // the gnuplot work-precision plots.
 #pragma once
 
@@ -7,13 +7,14 @@
 #include <string>
 
 #include "analysis/cases.h"
+#include "base/output_file.h"
 #include "analysis/sweep.h"
 
 namespace opensim::analysis {
 
-// Writes `text` to path + ".tmp", then renames it to `path`. Throws std::runtime_error
-// naming the file when it cannot.
-void writeFileAtomic(const std::filesystem::path& path, const std::string& text);
+// Every report file goes through the one output writer (base/output_file.h); it throws
+// base::OutputError (a std::runtime_error) naming the file and errno.
+using base::writeFileAtomic;
 
 // printf-style formatting of one number ("%.3g" by default); "inf" and "nan" spelled out.
 std::string number(double value, const char* format = "%.3g");

@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <set>
-#include <unistd.h>
 
+#include "base/output_file.h"
 #include "demos/frame_source.h"
 #include "demos/progress.h"
 #include "render/context.h"
@@ -163,14 +162,7 @@ void writeIndexPage(const fs::path& out, const std::vector<DemoResult>& results)
     html += "</section>\n";
   }
   html += "</body></html>\n";
-  const fs::path path = out / "index.html";
-  const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream file(tmp);
-    file << html;
-    if (!file) throw std::runtime_error(path.string() + ": cannot write the index page");
-  }
-  fs::rename(tmp, path);
+  base::writeFileAtomic(out / "index.html", html);
 }
 
 }  // namespace opensim::demos

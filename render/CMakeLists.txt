@@ -13,7 +13,7 @@ add_library(opensim_image
 add_library(opensim::image ALIAS opensim_image)
 target_include_directories(opensim_image PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)  # the FLIP map is filtered in strips on every core
-target_link_libraries(opensim_image PRIVATE Threads::Threads opensim_warnings)
+target_link_libraries(opensim_image PUBLIC opensim::base PRIVATE Threads::Threads opensim_warnings)
 
 # opensim::render — OSMesa context, shaders, textures, drawing, MP4 (added by the renderer work).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -6,15 +6,18 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
+#include "base/output_file.h"
 #include "render/ffmpeg_util.h"
 
 namespace opensim::render {
 
 struct Mp4Writer::Impl {
-  std::filesystem::path finalPath, partialPath;
+  std::filesystem::path finalPath;
+  std::optional<base::OutputFile> output;  // the unique temporary the encoder writes
   int width = 0, height = 0;
   VideoOptions options;
   VideoEncoder encoder;
@@ -77,7 +80,6 @@ Mp4Writer::Mp4Writer(std::filesystem::path finalPath, int width, int height, Vid
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.finalPath = std::move(finalPath);
-  s.partialPath = s.finalPath.string() + ".partial";
   s.width = width;
   s.height = height;
   s.options = options;
@@ -89,10 +91,13 @@ Mp4Writer::Mp4Writer(std::filesystem::path finalPath, int width, int height, Vid
                       " does not exist or is not a folder");
   }
   try {
-    s.encoder.open(s.partialPath, s.finalPath.string(), width, height, options);
+    s.output.emplace(s.finalPath);
+    s.encoder.open(s.output->temporaryPath(), s.finalPath.string(), width, height, options);
+  } catch (const base::OutputError& e) {
+    throw RenderError("MP4 " + std::string(e.what()));
   } catch (...) {
     s.encoder.close();
-    std::filesystem::remove(s.partialPath, ec);
+    s.output.reset();
     throw;
   }
   s.worker = std::thread([&s] { s.encodeLoop(); });
@@ -103,8 +108,7 @@ Mp4Writer::~Mp4Writer() {
   if (s.finished) return;
   s.stopWorker();
   s.encoder.close();
-  std::error_code ec;
-  std::filesystem::remove(s.partialPath, ec);  // never leave a half file behind
+  s.output.reset();  // removes the temporary: never a half file, the old video untouched
 }
 
 void Mp4Writer::addFrame(image::Image frame) {
@@ -148,16 +152,14 @@ void Mp4Writer::finish() {
   s.rethrowEncoderError();
   if (s.framesAdded == 0) {
     s.encoder.close();
-    std::error_code ec;
-    std::filesystem::remove(s.partialPath, ec);
+    s.output.reset();
     throw RenderError("MP4 " + s.finalPath.string() + ": no frames were added; nothing is written");
   }
   s.encoder.finish();  // flush, trailer (moves the moov atom to the front), close
-  std::error_code ec;
-  std::filesystem::rename(s.partialPath, s.finalPath, ec);
-  if (ec) {
-    throw RenderError("MP4 " + s.finalPath.string() + ": cannot rename " + s.partialPath.string() +
-                      " into place: " + ec.message());
+  try {
+    s.output->commit();  // fsync, rename over the old video
+  } catch (const base::OutputError& e) {
+    throw RenderError("MP4 " + std::string(e.what()));
   }
   s.finished = true;
 }
@@ -180,7 +182,7 @@ const std::filesystem::path& Mp4Writer::finalPath() const {
   return impl_->finalPath;
 }
 std::filesystem::path Mp4Writer::partialPath() const {
-  return impl_->partialPath;
+  return impl_->output ? impl_->output->temporaryPath() : std::filesystem::path();
 }
 
 }  // namespace opensim::render

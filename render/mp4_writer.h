@@ -30,8 +30,10 @@ inline double frameTime(int frameIndex, int fps) {
 
 class Mp4Writer {
  public:
-  // Opens "<finalPath>.partial" for writing; throws RenderError naming the path if the
-  // folder cannot be written, or the size if it is not positive and even (yuv420p).
+  // Opens a unique temporary beside finalPath (base::OutputFile: O_EXCL, no-follow, so two
+  // renders into one folder never share it); throws RenderError naming the path if the
+  // folder cannot be written or finalPath is not a regular file, or the size if it is not
+  // positive and even (yuv420p).
   Mp4Writer(std::filesystem::path finalPath, int width, int height, VideoOptions options = {});
   // Queues a frame (top-down RGBA8 of the writer's size); blocks while the queue is full.
   // Rethrows an error the encoder thread met.
@@ -42,11 +44,12 @@ class Mp4Writer {
   //   renderer.finishFrame(frame);
   //   writer.addFrame(std::move(frame));
   image::Image recycledFrame();
-  // Encodes what is queued, flushes, writes the index (moov first), renames the partial
-  // file to finalPath. Throws if no frame was added (and then leaves nothing behind).
+  // Encodes what is queued, flushes, writes the index (moov first), fsyncs and renames the
+  // temporary to finalPath. Throws if no frame was added (and then leaves nothing behind).
   void finish();
-  // Without finish() (an exception unwound past it), the partial file is removed: a file
-  // under finalPath is always complete. An interrupted render calls finish() itself.
+  // Without finish() (an exception or an interrupt unwound past it), the temporary is
+  // removed and a previous video under finalPath stays as it was: a file under finalPath is
+  // always complete.
   ~Mp4Writer();
   Mp4Writer(const Mp4Writer&) = delete;
   Mp4Writer& operator=(const Mp4Writer&) = delete;
@@ -58,7 +61,7 @@ class Mp4Writer {
   double blockedSeconds() const;
   std::string encoderName() const;
   const std::filesystem::path& finalPath() const;
-  std::filesystem::path partialPath() const;
+  std::filesystem::path partialPath() const;  // the temporary being written
 
  private:
   struct Impl;

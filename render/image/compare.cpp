@@ -5,10 +5,12 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <sstream>
 
 #include "render/image/compare_fastmath.h"
+#include "render/image/flip.h"
 #include "render/image/compare_pixels.h"
 #include "render/image/ssim.h"
 
@@ -198,9 +200,12 @@ void validate(const CompareOptions& o) {
   requirePercent("warnpercent", o.warnPercent);
   requireNonNegative("hardwarn", o.hardWarn);
   if (!std::isnan(o.perceptualThreshold)) requireNonNegative("threshold", o.perceptualThreshold);
-  if (!(o.flipPixelsPerDegree > 0) || std::isinf(o.flipPixelsPerDegree)) {
-    throw std::invalid_argument("compare option flip pixels per degree must be positive, got " +
-                                std::to_string(o.flipPixelsPerDegree));
+  if (!(o.flipPixelsPerDegree > 0) || !(o.flipPixelsPerDegree <= flipMaxPixelsPerDegree())) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "compare option ppd (FLIP pixels per degree) must be in (0, %.0f], got %g",
+                  flipMaxPixelsPerDegree(), o.flipPixelsPerDegree);
+    throw std::invalid_argument(text);
   }
 }
 

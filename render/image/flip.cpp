@@ -119,12 +119,18 @@ struct Kernels {
   std::vector<float> gY, dgY, ddgY;    // the same scaled by 1/116, to read Y (see below)
 };
 
+// Filter radius per pixel-per-degree: the colour filters reach 3 sigma of the widest
+// Gaussian of kA/kB (b = 0.04), the feature filters 3 sigma of 0.5 kFeatureWidth ppd.
+const double kColourReach = 3 * std::sqrt(0.04 / (2 * kPi * kPi));
+const double kFeatureReach = 3 * 0.5 * kFeatureWidth;
+constexpr int kMaxRadius = 255;  // 511 taps: the widest filter the strip pass is built for
+
 // Both filter families padded with zeros to one radius, so one streaming pass runs them all.
+// ppd must be at most flipMaxPixelsPerDegree() (checked before any size is computed).
 Kernels makeKernels(double ppd) {
-  const double maxB = 0.04;  // the widest Gaussian of kA/kB
-  const int rs = static_cast<int>(std::ceil(3 * std::sqrt(maxB / (2 * kPi * kPi)) * ppd));
+  const int rs = static_cast<int>(std::ceil(kColourReach * ppd));
   const double sigma = 0.5 * kFeatureWidth * ppd;
-  const int rf = static_cast<int>(std::ceil(3 * sigma));
+  const int rf = static_cast<int>(std::ceil(kFeatureReach * ppd));
   Kernels k;
   k.radius = std::max(rs, rf);
   const size_t taps = static_cast<size_t>(2 * k.radius + 1);
@@ -291,6 +297,10 @@ void flipRow(const PerImage& r, const PerImage& t, float* __restrict out, int n)
 
 }  // namespace
 
+double flipMaxPixelsPerDegree() {
+  return kMaxRadius / std::max(kColourReach, kFeatureReach);
+}
+
 double flipMaxHyAB() {
   const auto green = huntLab({0, 1, 0}), blue = huntLab({0, 0, 1});
   return std::abs(green[0] - blue[0]) + std::hypot(green[1] - blue[1], green[2] - blue[2]);
@@ -317,12 +327,12 @@ std::vector<float> flipErrorMap(const Image& reference, const Image& test, doubl
   const int w = reference.width, h = reference.height;
   std::vector<float> map(static_cast<size_t>(w) * h);
   if (map.empty()) return map;
-  const Kernels k = makeKernels(pixelsPerDegree);
-
-  if (k.radius > 255) {
+  if (pixelsPerDegree > flipMaxPixelsPerDegree()) {
     throw std::invalid_argument("flipErrorMap: pixelsPerDegree " + std::to_string(pixelsPerDegree) +
-                                " needs filters wider than 511 taps");
+                                " needs filters wider than 511 taps (at most " +
+                                std::to_string(flipMaxPixelsPerDegree()) + ")");
   }
+  const Kernels k = makeKernels(pixelsPerDegree);
   // Inputs: Y, Cx, Cz of the reference (0-2) and of the test (3-5).
   // Horizontal stages per image (base b = 0 or 7): on Y the colour filter, g and ddg (all
   // symmetric, so one paired pass over Y feeds the three), dg (antisymmetric), then Cx,

@@ -23,9 +23,14 @@ inline constexpr double kFlipDefaultPixelsPerDegree = 0.7 * (3840.0 / 0.7) * std
 
 // Per-pixel LDR-FLIP error in [0, 1], row-major (width * height values). Both images are
 // taken as sRGB composited over black (premultiplied alpha), as the pixel tier sees them.
-// Throws std::invalid_argument when the sizes differ or pixelsPerDegree is not positive.
+// Throws std::invalid_argument when the sizes differ or pixelsPerDegree is not in
+// (0, flipMaxPixelsPerDegree()].
 std::vector<float> flipErrorMap(const Image& reference, const Image& test,
                                 double pixelsPerDegree = kFlipDefaultPixelsPerDegree);
+
+// The largest viewing condition whose filters fit the 511-tap pass (about 1900 ppd, a
+// viewer 28x closer than the paper's default).
+double flipMaxPixelsPerDegree();
 
 // FLIP's colour term for a Hunt-adjusted HyAB distance: the error of two large uniform
 // patches that far apart (features are zero there). Used to put thresholds on a scale

@@ -1,9 +1,9 @@
 #include "render/image/image.h"
 
+#include "base/output_file.h"
+
 #include <algorithm>
-#include <cstdio>
 #include <system_error>
-#include <unistd.h>
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -39,23 +39,32 @@ Image loadImage(const std::filesystem::path& path) {
   return img;
 }
 
-void writePngAtomic(const std::filesystem::path& path, const Image& image) {
+std::string encodePng(const Image& image, const std::string& label) {
   if (image.empty() || image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4) {
-    throw ImageError(path.string() + ": refusing to write an empty or malformed image");
+    throw ImageError(label + ": refusing to write an empty or malformed image");
   }
-  const std::filesystem::path tmp =
-      path.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
-  if (!stbi_write_png(tmp.c_str(), image.width, image.height, 4, image.rgba.data(),
-                      image.width * 4)) {
-    std::remove(tmp.c_str());
-    throw ImageError(path.string() + ": cannot write PNG (is the folder writable?)");
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(),
+                              image.width * 4)) {
+    throw ImageError(label + ": cannot encode the PNG (out of memory?)");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw ImageError(path.string() + ": cannot move the finished PNG into place: " + ec.message());
+  return png;
+}
+
+void writePngBytes(const std::filesystem::path& path, std::string_view png) {
+  try {
+    base::writeFileAtomic(path, png);
+  } catch (const base::OutputError& e) {
+    throw ImageError(e.what());
   }
+}
+
+void writePngAtomic(const std::filesystem::path& path, const Image& image) {
+  writePngBytes(path, encodePng(image, path.string()));
 }
 
 void flipRows(Image& image) {

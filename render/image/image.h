@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace opensim::image {
@@ -34,8 +35,16 @@ class ImageError : public std::runtime_error {
 // Reads PNG, JPEG, BMP, TGA (anything stb_image reads) as RGBA8.
 Image loadImage(const std::filesystem::path& path);
 
-// Writes a PNG under a temporary name in the same folder, then renames it into place,
-// so a crash never leaves a half-written file under the final name.
+// The PNG file's bytes (8-bit RGBA), in memory. Throws ImageError for an empty or malformed
+// image; `label` names it.
+std::string encodePng(const Image& image, const std::string& label = "image");
+
+// Writes PNG bytes (from encodePng, perhaps with chunks added) through base::OutputFile:
+// a unique temporary beside `path`, checked writes, fsync, rename. A full disk or a special
+// file at `path` is an ImageError naming the path; the previous file stays.
+void writePngBytes(const std::filesystem::path& path, std::string_view png);
+
+// writePngBytes(path, encodePng(image)).
 void writePngAtomic(const std::filesystem::path& path, const Image& image);
 
 // Flips rows in place (GL reads bottom-up; PNG and Image are top-down).

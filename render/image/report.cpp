@@ -1,9 +1,7 @@
 #include "render/image/report.h"
 
-#include <unistd.h>
+#include "base/output_file.h"
 
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <system_error>
 
@@ -36,39 +34,13 @@ std::string escapeHtml(const std::string& s) {
   return out;
 }
 
-std::string readBytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw ImageError(p.string() + ": cannot read back the image just written");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void writeTextAtomic(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw ImageError(path.string() + ": cannot write the report (is the folder writable?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw ImageError(path.string() + ": cannot move the finished report into place");
-  }
-}
-
 // Writes the PNG beside the page and returns an <img> embedding the same bytes.
 std::string figure(const fs::path& dir, const std::string& file, const Image& img,
                    const std::string& caption) {
-  const fs::path p = dir / file;
-  writePngAtomic(p, img);
+  const std::string png = encodePng(img, (dir / file).string());
+  writePngBytes(dir / file, png);
   return "<figure><img alt=\"" + escapeHtml(caption) + "\" src=\"data:image/png;base64," +
-         base64(readBytes(p)) + "\"><figcaption>" + escapeHtml(caption) + " (<a href=\"" +
+         base64(png) + "\"><figcaption>" + escapeHtml(caption) + " (<a href=\"" +
          escapeHtml(file) + "\">" + escapeHtml(file) + "</a>)</figcaption></figure>";
 }
 
@@ -167,7 +139,11 @@ fs::path writeReport(const fs::path& dir, const std::vector<ReportItem>& items,
   }
   html << "</body></html>\n";
   const fs::path page = dir / "index.html";
-  writeTextAtomic(page, html.str());
+  try {
+    base::writeFileAtomic(page, html.str());
+  } catch (const base::OutputError& e) {
+    throw ImageError(e.what());
+  }
   return page;
 }
 

@@ -31,7 +31,7 @@ struct ReportOptions {
 // Writes <dir>/index.html and, for each item with both images that are not identical,
 // <name>.expected.png, <name>.actual.png, <name>.diff.png (and <name>.flip.png or
 // <name>.ssim.png), '/' in names becoming '__'. Identical items are listed without pictures.
-// Creates dir if needed; every file goes to a temporary name and is renamed into place.
+// Creates dir if needed; every file goes through base::OutputFile.
 // Returns the page's path. Throws ImageError naming the file that could not be written.
 std::filesystem::path writeReport(const std::filesystem::path& dir,
                                   const std::vector<ReportItem>& items,
