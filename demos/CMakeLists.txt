@@ -15,4 +15,5 @@ target_compile_definitions(opensim_demos PRIVATE
   OPENSIM_SOURCE_SHADERS="${PROJECT_SOURCE_DIR}/shaders")
 
 add_executable(opensim main.cpp)
+target_compile_definitions(opensim PRIVATE OPENSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(opensim PRIVATE opensim::demos opensim_warnings)

@@ -23,6 +23,7 @@ struct CompareCommandArgs {
   std::string reportDir;          // folder for the HTML report; empty: none
   double amplify = 10;            // difference image gain
   bool quiet = false;             // print only failures and errors
+  bool json = false;              // print the result as one JSON object
 };
 
 // Runs the comparison; results go to `out`, errors to `err`. Returns the exit code.

@@ -7,10 +7,15 @@
 #include <optional>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "demos/accuracy_command.h"
+#include "demos/cli_numbers.h"
 #include "demos/compare_command.h"
 #include "demos/demo.h"
+#include "demos/progress.h"
 #include "demos/render_job.h"
+#include "render/interrupt.h"
 #include "demos/solver_choice.h"
 
 namespace od = opensim::demos;
@@ -43,6 +48,38 @@ void printParams(const std::string& name) {
               d.params.empty() ? "value" : d.params.front().defaultText().c_str());
 }
 
+void printListJson(const std::string& paramsOf) {
+  nlohmann::json out;
+  const auto demoJson = [](const od::DemoInfo& d) {
+    nlohmann::json j{{"name", d.name},
+                     {"title", d.title},
+                     {"section", d.section},
+                     {"description", d.description},
+                     {"default_seconds", d.defaultSeconds}};
+    nlohmann::json params = nlohmann::json::array();
+    for (const auto& p : d.params) {
+      nlohmann::json q{{"key", p.key}, {"default", p.defaultText()}, {"help", p.help}};
+      if (p.kind == od::ParamSpec::Kind::Choice) {
+        q["choices"] = p.choices;
+      } else {
+        q["min"] = p.min;
+        q["max"] = p.max;
+        q["integer"] = p.kind == od::ParamSpec::Kind::Integer;
+      }
+      params.push_back(q);
+    }
+    j["params"] = params;
+    return j;
+  };
+  if (!paramsOf.empty()) {
+    out = demoJson(od::findDemo(paramsOf));
+  } else {
+    out = nlohmann::json::array();
+    for (const auto& d : od::registry()) out.push_back(demoJson(d));
+  }
+  std::printf("%s\n", out.dump(2).c_str());
+}
+
 std::vector<double> parseTimes(const std::string& list) {
   std::vector<double> times;
   std::stringstream items(list);
@@ -51,9 +88,11 @@ std::vector<double> parseTimes(const std::string& list) {
     try {
       size_t used = 0;
       times.push_back(std::stod(item, &used));
-      if (used != item.size() || times.back() < 0) throw std::invalid_argument(item);
+      if (used != item.size() || !std::isfinite(times.back()) || times.back() < 0)
+        throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw od::ParamError("--stills: '" + item + "' is not a time in seconds (e.g. 0,2.5,8)");
+      throw od::ParamError("--stills: '" + item +
+                           "' is not a time in seconds >= 0 (e.g. 0,2.5,8)");
     }
   }
   return times;
@@ -123,6 +162,9 @@ void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOpti
     if (given == tolerances.end()) continue;
     const double tolerance = given->second;
     const double seconds = options.seconds.value_or(d->defaultSeconds);
+    if (od::verbosity() != od::Verbosity::Quiet)
+      std::fprintf(stderr, "opensim: %s: trying each integrator at 1 to 64 sub-steps a frame "
+                   "for --tolerance %g ...\n", d->name.c_str(), tolerance);
     const auto choice = od::chooseSolver(
         *d, assets, {tolerance, options.fps, seconds, od::settingsFor(*d, options.settings)});
     std::printf("%s", od::choiceText(choice).c_str());
@@ -157,9 +199,33 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
     }
   }
   od::checkSettings(demos, options.settings);  // bad input fails before anything is written
+  if (options.video && (options.width % 2 || options.height % 2)) {
+    throw od::ParamError("--width " + std::to_string(options.width) + " --height " +
+                         std::to_string(options.height) +
+                         ": an MP4 (yuv420p) needs an even width and height; use --no-video "
+                         "for PNGs of any size");
+  }
+  if (options.stillTimes) {
+    for (const od::DemoInfo* d : demos) {
+      const double length = options.seconds.value_or(d->defaultSeconds);
+      for (double t : *options.stillTimes)
+        if (t > length + 0.5 / options.fps)
+          throw od::ParamError("--stills " + od::shortNumber(t) + ": after the end of " + d->name +
+                               "'s video (" + od::shortNumber(length) + " s)");
+    }
+  }
   if (!tolerance.empty()) chooseSolvers(demos, options, tolerance);
   const auto results = od::renderDemos(demos, options);
   od::writeIndexPage(options.out, results);
+  if (const int signal = opensim::render::interruptSignal()) {
+    std::fprintf(stderr, "opensim: interrupted; the files of earlier renders are kept\n");
+    return 128 + signal;
+  }
+  if (od::verbosity() == od::Verbosity::Quiet) {
+    for (const auto& r : results)
+      if (!r.error.empty()) return 1;
+    return 0;
+  }
   int failures = 0;
   double total = 0;
   std::printf("\n%-16s %7s %9s %8s\n", "DEMO", "FRAMES", "SECONDS", "FPS");
@@ -183,12 +249,24 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
 int main(int argc, char** argv) {
   CLI::App app{"OpenSIM: particle-system demos from the thesis, rendered off-screen"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("opensim ") + OPENSIM_VERSION);
+  bool quiet = false, verbose = false;
+  app.add_flag("-q,--quiet", quiet, "Print errors only");
+  app.add_flag("-v,--verbose", verbose, "Also say each file written");
   int exitCode = 0;
 
   auto* list = app.add_subcommand("list", "List the demos, or one demo's parameters");
   std::string paramsOf;
+  bool listJson = false;
   list->add_option("--params", paramsOf, "Show the parameters of this demo");
-  list->callback([&] { paramsOf.empty() ? printList() : printParams(paramsOf); });
+  list->add_flag("--json", listJson, "Print JSON instead of a table");
+  list->callback([&] {
+    if (listJson) {
+      printListJson(paramsOf);
+    } else {
+      paramsOf.empty() ? printList() : printParams(paramsOf);
+    }
+  });
 
   auto* render = app.add_subcommand("render", "Render demos to MP4 and PNG stills");
   std::vector<std::string> names;
@@ -197,16 +275,18 @@ int main(int argc, char** argv) {
   double seconds = 0;
   render->add_option("demos", names, "Demo names, or 'all'")->required();
   render->add_option("--out", options.out, "Output folder")->capture_default_str();
-  render->add_option("--width", options.width, "Frame width")->capture_default_str()
-      ->check(CLI::Range(16, 8192));
-  render->add_option("--height", options.height, "Frame height")->capture_default_str()
-      ->check(CLI::Range(16, 8192));
+  render->add_option("--width", options.width, "Frame width (even for a video)")
+      ->capture_default_str()
+      ->check(od::numberIn(16, 8192, true));
+  render->add_option("--height", options.height, "Frame height (even for a video)")
+      ->capture_default_str()
+      ->check(od::numberIn(16, 8192, true));
   render->add_option("--fps", options.fps, "Frames per second")->capture_default_str()
-      ->check(CLI::Range(1, 240));
+      ->check(od::numberIn(1, 240, true));
   render->add_option("--seconds", seconds, "Length of each video (default: the demo's own)")
-      ->check(CLI::Range(0.001, 3600.0));
+      ->check(od::numberIn(0.001, 3600.0));
   render->add_option("--samples", options.samples, "MSAA samples")->capture_default_str()
-      ->check(CLI::Range(1, 16));
+      ->check(od::numberIn(1, 16, true));
   // One value per occurrence (repeat the option), so `--set ks=1 rope` leaves rope a demo name.
   render->add_option("--set", options.settings, "Demo parameter, key=value (repeatable)")
       ->allow_extra_args(false)
@@ -233,10 +313,35 @@ int main(int argc, char** argv) {
   od::addCompareCommand(app, [&](int code) { exitCode = code; });
   od::addBenchCommand(app, [&](int code) { exitCode = code; });
 
+  // An unknown command is named as such (CLI11 would say "A subcommand is required").
+  const auto known = [&](const char* name) {
+    try {
+      return app.get_subcommand(name) != nullptr;
+    } catch (const CLI::OptionNotFound&) {
+      return false;
+    }
+  };
+  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+    std::fprintf(stderr, "opensim: unknown command '%s'; expected one of list, render, compare, "
+                 "bench (see opensim --help)\n", argv[1]);
+    return 2;
+  }
+  app.parse_complete_callback([&] {
+    od::setVerbosity(quiet ? od::Verbosity::Quiet
+                           : verbose ? od::Verbosity::Verbose : od::Verbosity::Normal);
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::fflush(stdout);
+    std::fprintf(stderr, "opensim: %s\nopensim: see opensim --help, or opensim COMMAND --help\n",
+                 e.what());
+    return 2;
+  } catch (const opensim::render::Interrupted& e) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "opensim: %s; the files of earlier renders are kept\n", e.what());
+    return 128 + e.signalNumber();
   } catch (const std::exception& e) {
     std::fflush(stdout);
     std::fprintf(stderr, "opensim: %s\n", e.what());

@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "io/mesh_io.h"
+#include "render/interrupt.h"
 #include "sim/forces.h"
 
 namespace opensim::demos {
@@ -41,15 +44,48 @@ sim::SpringList ParticleDemo::addSpringMesh(const sim::Mesh& mesh, double mass, 
 }
 
 ParticleDemo::ParticleDemo(const Params& params)
-    : sim_(sim::parseIntegrator(params.text("integrator"))), maxDt_(params.real("dt")) {}
+    : sim_(sim::parseIntegrator(params.text("integrator"))),
+      maxDt_(params.real("dt")),
+      parameters_(params.describe()) {
+  // "k=v\n" lines as one line: "k=v, k=v".
+  for (size_t at; (at = parameters_.find('\n')) != std::string::npos;)
+    parameters_.replace(at, 1, at + 1 == parameters_.size() ? "" : ", ");
+}
 
 void ParticleDemo::step(double frameSeconds) {
   const int steps = std::max(1, int(std::ceil(frameSeconds / maxDt_ - 1e-9)));
   const double dt = frameSeconds / steps;
   for (int s = 0; s < steps; ++s) {
-    sim_.step(dt);
+    render::throwIfInterrupted();
+    try {
+      sim_.step(dt);
+    } catch (const sim::SimulationError& e) {
+      throw DivergenceError(std::string(e.what()) + "; parameters: " + parameters_);
+    }
+    checkState(dt);
     afterStep(dt);
   }
+}
+
+void ParticleDemo::checkState(double dt) const {
+  // Drawing converts to float: a coordinate past FLT_MAX would become inf there. The sim's
+  // own check covers non-finite doubles; this one the float range.
+  constexpr double kLimit = std::numeric_limits<float>::max();
+  const Eigen::Matrix3Xd& x = sim_.particles().positions();
+  const Eigen::Matrix3Xd& v = sim_.particles().velocities();
+  if (x.size() == 0 || (x.cwiseAbs().maxCoeff() < kLimit && v.cwiseAbs().maxCoeff() < kLimit))
+    return;
+  int bad = 0;
+  while (bad < x.cols() && x.col(bad).cwiseAbs().maxCoeff() < kLimit &&
+         v.col(bad).cwiseAbs().maxCoeff() < kLimit)
+    ++bad;
+  std::ostringstream msg;
+  msg << "the simulation diverged at t = " << sim_.time() << " s (step dt = " << dt
+      << "): particle " << bad << " has position (" << x.col(bad).transpose()
+      << ") and velocity (" << v.col(bad).transpose() << "), beyond float range, under "
+      << solverLabel() << "; parameters: " << parameters_
+      << "; try a smaller dt or another integrator (implicit-euler is stable at any step)";
+  throw DivergenceError(msg.str());
 }
 
 std::string ParticleDemo::solverLabel() const {

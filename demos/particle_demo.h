@@ -3,6 +3,7 @@
 // every demo exposes (`integrator`, `dt`).
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 #include "demos/demo.h"
@@ -21,11 +22,21 @@ ParamSpec stepParam(double defaultDt);
 // order; throws std::runtime_error naming the file and its vertex count when it is not one.
 sim::Mesh loadGrid(const Assets& assets, const std::string& relative, int side);
 
+// The state left float range (what drawing converts it to) or went non-finite: what() names
+// the particle, its position and velocity, the time, the solver and every parameter.
+class DivergenceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class ParticleDemo : public Demo {
  public:
   // Reads `integrator` and `dt` from params.
   explicit ParticleDemo(const Params& params);
 
+  // Equal sub-steps no larger than dt. Between sub-steps: a SIGINT/SIGTERM throws
+  // render::Interrupted, and a state outside float range throws DivergenceError (before
+  // anything is drawn from it).
   void step(double frameSeconds) override;
   const sim::ParticleSystem& particles() const override { return sim_.particles(); }
   double time() const override { return sim_.time(); }
@@ -44,6 +55,10 @@ class ParticleDemo : public Demo {
 
   sim::Simulation sim_;
   double maxDt_;
+
+ private:
+  void checkState(double dt) const;
+  std::string parameters_;  // Params::describe(), for the divergence message
 };
 
 }  // namespace opensim::demos

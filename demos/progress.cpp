@@ -1,12 +1,31 @@
 #include "demos/progress.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <unistd.h>
 
 namespace opensim::demos {
 using Clock = std::chrono::steady_clock;
 
-Progress::Progress(std::FILE* stream) : stream_(stream), terminal_(::isatty(fileno(stream))) {}
+namespace {
+Verbosity level = Verbosity::Normal;
+}
+
+Verbosity verbosity() {
+  return level;
+}
+void setVerbosity(Verbosity v) {
+  level = v;
+}
+
+bool useEscapes(std::FILE* stream) {
+  const char* term = std::getenv("TERM");
+  const char* noColor = std::getenv("NO_COLOR");
+  return ::isatty(fileno(stream)) && !(term && std::string(term) == "dumb") &&
+         !(noColor && *noColor);
+}
+
+Progress::Progress(std::FILE* stream) : stream_(stream), terminal_(useEscapes(stream)) {}
 
 void Progress::start(const std::string& label, int totalFrames) {
   label_ = label;
@@ -28,6 +47,7 @@ void Progress::update(int framesDone) {
 void Progress::finish() { draw(total_, true); }
 
 void Progress::draw(int done, bool final) {
+  if (verbosity() == Verbosity::Quiet) return;
   lastDraw_ = Clock::now();
   const double elapsed = std::chrono::duration<double>(lastDraw_ - started_).count();
   const double rate = elapsed > 0 ? done / elapsed : 0;
@@ -42,7 +62,7 @@ void Progress::draw(int done, bool final) {
     if (final) std::fputc('\n', stream_);
   } else {
     lastReportedDecile_ = done * 10 / total_;
-    std::fprintf(stream_, "%s: %d/%d frames, %.1f fps, %s %.0f s\n", label_.c_str(), done,
+    std::fprintf(stream_, "opensim: %s: %d/%d frames, %.1f fps, %s %.0f s\n", label_.c_str(), done,
                  total_, rate, final ? "took" : "about", final ? elapsed : left);
   }
   std::fflush(stream_);

@@ -1,4 +1,5 @@
-// Progress of a render: a redrawn bar on a terminal, plain lines otherwise (logs, CI).
+// Progress of a render: a redrawn bar on a terminal, plain "opensim: " lines otherwise (logs,
+// CI, TERM=dumb, NO_COLOR); nothing with -q.
 #pragma once
 
 #include <chrono>
@@ -6,6 +7,14 @@
 #include <string>
 
 namespace opensim::demos {
+
+// -q / -v: quiet prints errors only; verbose also each file written.
+enum class Verbosity { Quiet, Normal, Verbose };
+Verbosity verbosity();
+void setVerbosity(Verbosity level);
+
+// Cursor and colour escapes only on a terminal, and never with TERM=dumb or NO_COLOR set.
+bool useEscapes(std::FILE* stream);
 
 class Progress {
  public:

@@ -24,14 +24,36 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Renderer& renderer,
-                     const Assets& assets, Progress& progress) {
-  DemoResult result{info.name, 0, 0, {}, {}, {}};
-  const auto started = Clock::now();
+// A demo not rendered in this run (interrupted, or not reached): the complete files an
+// earlier render left, so the index page keeps showing them.
+DemoResult previousResult(const DemoInfo& info, const RenderOptions& opt, std::string why) {
+  DemoResult r{info.name, 0, 0, {}, {}, {}, {}};
+  r.previous = std::move(why);
+  const fs::path dir = opt.out / info.name;
+  std::error_code ec;
+  if (fs::is_regular_file(dir / (info.name + ".mp4"), ec)) r.video = dir / (info.name + ".mp4");
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string file = it->path().filename().string();
+    if (file.rfind(info.name + "_", 0) == 0 && it->path().extension() == ".png" &&
+        it->is_regular_file(ec))
+      r.stills.push_back(it->path());
+  }
+  std::sort(r.stills.begin(), r.stills.end());
+  return r;
+}
+
+std::vector<std::string> settingsOf(const DemoInfo& info, const RenderOptions& opt) {
   auto settings = settingsFor(info, opt.settings);
   if (const auto chosen = opt.demoSettings.find(info.name); chosen != opt.demoSettings.end())
     settings.insert(settings.end(), chosen->second.begin(), chosen->second.end());
-  auto demo = info.make(settings, assets);
+  return settings;
+}
+
+DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Renderer& renderer,
+                     const Assets& assets, Progress& progress) {
+  DemoResult result{info.name, 0, 0, {}, {}, {}, {}};
+  const auto started = Clock::now();
+  auto demo = info.make(settingsOf(info, opt), assets);
 
   const double seconds = opt.seconds.value_or(info.defaultSeconds);
   const int frames = frameCount(seconds, opt.fps);
@@ -52,14 +74,15 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
   FrameSource source(info, std::move(demo), opt.fps);
   progress.start(info.name, frames);
   for (int frame = 0; frame < frames; ++frame) {
-    if (render::interrupted()) {
-      if (video) video->finish();  // keep a playable video of the frames done so far
-      throw std::runtime_error("interrupted after " + std::to_string(frame) + " frames");
-    }
+    // Interrupted: the unfinished video is discarded (its temporary removed), so the
+    // previous complete one, if any, stays under the final name.
+    render::throwIfInterrupted();
     image::Image img = source.render(frame, context);  // frame i shows t = i / fps
     if (opt.everyFrame || stillFrames.count(frame)) {
       result.stills.push_back(dir / stillName(info.name, frame));
       image::writePngAtomic(result.stills.back(), img);
+      if (verbosity() == Verbosity::Verbose)
+        std::fprintf(stderr, "opensim: wrote %s\n", result.stills.back().c_str());
     }
     if (video) video->addFrame(std::move(img));
     result.frames = frame + 1;
@@ -119,21 +142,44 @@ fs::path locateShaders() {
 
 std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
                                     const RenderOptions& options) {
-  fs::create_directories(options.out);
   const Assets assets = Assets::locate();
   render::installInterruptHandlers();
   render::OffscreenContext context({options.width, options.height, options.samples});
   render::Renderer renderer(context,
                             options.shaders.empty() ? locateShaders() : options.shaders);
+  const Overlays none;
+  // Before any file is written: build every demo and draw its first frame, so a bad
+  // parameter, a missing or oversized texture or asset fails the run with nothing changed.
+  for (const DemoInfo* info : demos) {
+    try {
+      DrawContext probe{renderer, options.overlays ? *options.overlays : none, assets,
+                        options.width, options.height};
+      FrameSource source(*info, info->make(settingsOf(*info, options), assets), options.fps);
+      source.render(0, probe);
+    } catch (const render::Interrupted&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw ParamError(info->name + ": " + e.what());
+    }
+  }
+  fs::create_directories(options.out);
   Progress progress;
   std::vector<DemoResult> results;
   for (const DemoInfo* info : demos) {
+    if (render::interrupted()) {  // not reached: keep showing the earlier render's files
+      results.push_back(previousResult(*info, options, "not rendered (interrupted)"));
+      continue;
+    }
     try {
       results.push_back(renderOne(*info, options, renderer, assets, progress));
+    } catch (const render::Interrupted& e) {
+      std::fprintf(stderr, "\nopensim: render: %s: %s; the previous files are kept\n",
+                   info->name.c_str(), e.what());
+      results.push_back(previousResult(*info, options, std::string(e.what()) +
+                                                           ": showing the previous render"));
     } catch (const std::exception& e) {
-      results.push_back(DemoResult{info->name, 0, 0, {}, {}, e.what()});
-      std::fprintf(stderr, "\nopensim render: %s: %s\n", info->name.c_str(), e.what());
-      if (render::interrupted()) break;
+      results.push_back(DemoResult{info->name, 0, 0, {}, {}, e.what(), {}});
+      std::fprintf(stderr, "\nopensim: render: %s: %s\n", info->name.c_str(), e.what());
     }
   }
   return results;
@@ -151,6 +197,7 @@ void writeIndexPage(const fs::path& out, const std::vector<DemoResult>& results)
     html += "<p>" + info.description + " &mdash; <a href='../docs/demos/" + r.name +
             ".md'>notes</a></p>";
     if (!r.error.empty()) html += "<p class='err'>failed: " + r.error + "</p>";
+    if (!r.previous.empty()) html += "<p class='err'>" + r.previous + "</p>";
     if (!r.video.empty() && r.error.empty()) {
       html += "<video controls loop muted src='" + fs::relative(r.video, out).string() +
               "'></video>";

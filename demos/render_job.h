@@ -31,7 +31,8 @@ struct DemoResult {
   double wallSeconds = 0;
   std::filesystem::path video;
   std::vector<std::filesystem::path> stills;
-  std::string error;  // empty on success
+  std::string error;     // empty on success
+  std::string previous;  // not rendered in this run (why): files of an earlier render
 };
 
 // The --set assignments that apply to `demo`: those whose key it declares. Throws ParamError
@@ -40,8 +41,12 @@ std::vector<std::string> settingsFor(const DemoInfo& demo, const std::vector<std
 void checkSettings(const std::vector<const DemoInfo*>& demos,
                    const std::vector<std::string>& settings);
 
-// Renders each named demo in turn. A demo that fails is reported and the next one still runs;
-// what was written before stays. Returns one result per demo.
+// Renders each named demo in turn, after building each one and drawing its first frame
+// (a bad setting or asset throws ParamError before any file is written). A demo that fails
+// is reported and the next one still runs; what was written before stays. On SIGINT or
+// SIGTERM the current demo's unfinished video is discarded and the remaining demos are
+// skipped; their results (`previous`) list the files an earlier render left, so the index
+// keeps them. Returns one result per demo; render::interruptSignal() tells the caller.
 std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
                                     const RenderOptions& options);
 

@@ -107,6 +107,14 @@ sim::Mesh loadMesh(const std::filesystem::path& path, const MeshLoadOptions& opt
   // coordinates as they are (and so do the demos' assets): drop that rotation only.
   collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), welder, ext == ".ase");
   welder.finish();
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!mesh.vertices[i].allFinite())
+      throw MeshLoadError("mesh file " + quoted(path) + ": vertex " + std::to_string(i) +
+                          " has a coordinate that is not a finite number");
+  }
+  if (static_cast<long>(mesh.vertices.size()) > detail::kMaxMeshVertices)
+    throw MeshLoadError("mesh file " + quoted(path) + ": more than " +
+                        std::to_string(detail::kMaxMeshVertices) + " vertices");
   if (mesh.triangles.empty()) {
     throw MeshLoadError("mesh file " + quoted(path) + " is not a triangle mesh: assimp read " +
                         std::to_string(scene->mNumMeshes) +

@@ -12,22 +12,53 @@
 namespace opensim::io::detail {
 namespace {
 
-std::vector<Eigen::Vector3d> aseVertices(std::istream& in) {
+[[noreturn]] void fail(const std::filesystem::path& path, long line, const std::string& what) {
+  throw MeshLoadError("mesh file '" + path.string() + "' line " + std::to_string(line) + ": " +
+                      what);
+}
+
+void requireFinite(const std::filesystem::path& path, long line, const Eigen::Vector3d& p) {
+  if (!p.allFinite()) fail(path, line, "vertex coordinates must be finite numbers");
+}
+
+// Each object's *MESH_NUMVERTEX bounds its *MESH_VERTEX indices, and kMaxMeshVertices bounds
+// the count, so a bad index costs an error, not gigabytes.
+std::vector<Eigen::Vector3d> aseVertices(std::istream& in, const std::filesystem::path& path) {
   std::vector<Eigen::Vector3d> all, object;
+  long declared = -1, lineNumber = 0;
   const auto flush = [&] {
     all.insert(all.end(), object.begin(), object.end());
     object.clear();
+    declared = -1;
   };
   std::string line, token;
   while (std::getline(in, line)) {
+    ++lineNumber;
     std::istringstream words(line);
     if (!(words >> token)) continue;
     if (token == "*GEOMOBJECT") {
       flush();
+    } else if (token == "*MESH_NUMVERTEX") {
+      long n = -1;
+      if (!(words >> n) || n < 0 || n > kMaxMeshVertices ||
+          static_cast<long>(all.size()) + n > kMaxMeshVertices)
+        fail(path, lineNumber, "*MESH_NUMVERTEX must be a count from 0 to " +
+                                   std::to_string(kMaxMeshVertices) + " in all");
+      declared = n;
     } else if (token == "*MESH_VERTEX") {  // "*MESH_VERTEX i x y z", i within its object
       long index = -1;
       double x = 0, y = 0, z = 0;
-      if (!(words >> index >> x >> y >> z) || index < 0) continue;
+      if (!(words >> index >> x >> y >> z) || index < 0)
+        fail(path, lineNumber, "expected '*MESH_VERTEX index x y z' with an index >= 0 and "
+                               "finite numbers");
+      const long bound = declared >= 0 ? declared : kMaxMeshVertices;
+      if (index >= bound)
+        fail(path, lineNumber, "*MESH_VERTEX index " + std::to_string(index) +
+                                   (declared >= 0 ? " is past the object's *MESH_NUMVERTEX " +
+                                                        std::to_string(declared)
+                                                  : " is over the limit of " +
+                                                        std::to_string(kMaxMeshVertices)));
+      requireFinite(path, lineNumber, Eigen::Vector3d(x, y, z));
       if (static_cast<size_t>(index) >= object.size())
         object.resize(static_cast<size_t>(index) + 1, Eigen::Vector3d::Constant(NAN));
       object[static_cast<size_t>(index)] = Eigen::Vector3d(x, y, z);
@@ -37,13 +68,20 @@ std::vector<Eigen::Vector3d> aseVertices(std::istream& in) {
   return all;
 }
 
-std::vector<Eigen::Vector3d> objVertices(std::istream& in) {
+std::vector<Eigen::Vector3d> objVertices(std::istream& in, const std::filesystem::path& path) {
   std::vector<Eigen::Vector3d> all;
   std::string line, token;
+  long lineNumber = 0;
   while (std::getline(in, line)) {
+    ++lineNumber;
     std::istringstream words(line);
     double x = 0, y = 0, z = 0;
-    if ((words >> token) && token == "v" && (words >> x >> y >> z)) all.emplace_back(x, y, z);
+    if ((words >> token) && token == "v" && (words >> x >> y >> z)) {
+      requireFinite(path, lineNumber, Eigen::Vector3d(x, y, z));
+      if (static_cast<long>(all.size()) >= kMaxMeshVertices)
+        fail(path, lineNumber, "more than " + std::to_string(kMaxMeshVertices) + " vertices");
+      all.emplace_back(x, y, z);
+    }
   }
   return all;
 }
@@ -66,8 +104,8 @@ std::vector<Eigen::Vector3d> fileVertexList(const std::filesystem::path& path) {
     throw MeshLoadError("cannot open mesh file '" + path.string() + "' to read its vertex list");
   std::string ext = path.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".ase") return aseVertices(in);
-  if (ext == ".obj") return objVertices(in);
+  if (ext == ".ase") return aseVertices(in, path);
+  if (ext == ".obj") return objVertices(in, path);
   return {};
 }
 

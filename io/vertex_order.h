@@ -9,8 +9,14 @@
 
 namespace opensim::io::detail {
 
+// The most vertices a mesh file may list (a 4096 x 4096 grid), so a bad count or index is an
+// error, not an allocation of gigabytes.
+inline constexpr long kMaxMeshVertices = 1L << 24;
+
 // The positions of the file's own vertex list, in file order: ASE *MESH_VERTEX lines
-// (objects concatenated in file order) or OBJ "v" lines. Empty for other formats.
+// (objects concatenated in file order) or OBJ "v" lines. Empty for other formats. Throws
+// MeshLoadError naming the file and line for a non-finite coordinate, an index past its
+// object's *MESH_NUMVERTEX, or more than kMaxMeshVertices vertices.
 std::vector<Eigen::Vector3d> fileVertexList(const std::filesystem::path& path);
 
 // Renumbers `mesh` so that vertex i is file vertex i: every welded vertex is matched to the

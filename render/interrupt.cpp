@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <string>
 
 namespace opensim::render {
 namespace {
@@ -42,6 +43,17 @@ void requestInterrupt(int signalNumber) {
 }
 void clearInterrupt() {
   caughtSignal.store(0);
+}
+
+Interrupted::Interrupted(int signalNumber)
+    : std::runtime_error(std::string("interrupted by ") +
+                         (signalNumber == SIGINT    ? "SIGINT"
+                          : signalNumber == SIGTERM ? "SIGTERM"
+                                                    : "signal " + std::to_string(signalNumber))),
+      signal_(signalNumber) {}
+
+void throwIfInterrupted() {
+  if (const int s = caughtSignal.load()) throw Interrupted(s);
 }
 
 }  // namespace opensim::render

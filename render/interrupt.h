@@ -1,6 +1,9 @@
 // SIGINT / SIGTERM handling for long renders: the handler only sets a flag; the frame loop
-// checks interrupted(), finishes the MP4 of the frames done so far and exits non-zero.
+// and every solver sub-step call throwIfInterrupted(); the unfinished MP4 is discarded (the
+// previous complete one stays) and the program exits 128 + the signal (130, 143).
 #pragma once
+
+#include <stdexcept>
 
 namespace opensim::render {
 
@@ -14,5 +17,16 @@ int interruptSignal();
 // For tests and for programs that want the same path from their own conditions.
 void requestInterrupt(int signalNumber);
 void clearInterrupt();
+
+// Thrown by throwIfInterrupted(); what() names the signal.
+class Interrupted : public std::runtime_error {
+ public:
+  explicit Interrupted(int signalNumber);
+  int signalNumber() const { return signal_; }
+
+ private:
+  int signal_;
+};
+void throwIfInterrupted();  // cheap: one atomic load
 
 }  // namespace opensim::render

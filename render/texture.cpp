@@ -29,10 +29,23 @@ Texture::Texture(const image::Image& pixels, bool srgb)
 }
 
 Texture Texture::fromFile(const std::filesystem::path& file, bool srgb) {
+  image::Image pixels;
   try {
-    return Texture(image::loadImage(file), srgb);
+    pixels = image::loadImage(file);
   } catch (const image::ImageError& e) {
     throw RenderError(std::string("texture ") + e.what());
+  }
+  GLint largest = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
+  if (largest > 0 && (pixels.width > largest || pixels.height > largest)) {
+    throw RenderError("texture " + file.string() + ": " + std::to_string(pixels.width) + "x" +
+                      std::to_string(pixels.height) + " pixels is larger than this OpenGL allows (" +
+                      std::to_string(largest) + " a side)");
+  }
+  try {
+    return Texture(pixels, srgb);
+  } catch (const RenderError& e) {
+    throw RenderError("texture " + file.string() + ": " + e.what());
   }
 }
 

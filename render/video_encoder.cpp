@@ -22,7 +22,7 @@ const AVCodec* chooseEncoder(const std::string& wanted, const std::string& label
   if (!fallback) fallback = avcodec_find_encoder(AV_CODEC_ID_H264);
   if (!fallback) fallback = avcodec_find_encoder(AV_CODEC_ID_MPEG4);
   if (fallback) {
-    std::fprintf(stderr, "warning: %s: video encoder '%s' is not available, using '%s'\n",
+    std::fprintf(stderr, "opensim: warning: %s: video encoder '%s' is not available, using '%s'\n",
                  label.c_str(), wanted.c_str(), fallback->name);
   }
   return fallback;

@@ -35,7 +35,8 @@ struct FolderComparison {
   bool allMatch() const { return differing + missing + extra + errors == 0; }
   // 0 when everything matches, 2 when any file could not be compared, 1 otherwise
   // (differences, and files present on one side only, are differences, not errors).
-  int exitCode() const { return errors > 0 ? 2 : allMatch() ? 0 : 1; }
+  // Two folders without a single image are an error (2), not a match: nothing was checked.
+  int exitCode() const { return errors > 0 || entries.empty() ? 2 : allMatch() ? 0 : 1; }
   std::string summary() const;
 };
 

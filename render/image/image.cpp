@@ -29,6 +29,18 @@ Image loadImage(const std::filesystem::path& path) {
     throw ImageError(path.string() + ": no such image file");
   }
   int w = 0, h = 0, channels = 0;
+  if (!stbi_info(path.c_str(), &w, &h, &channels)) {
+    throw ImageError(path.string() + ": not a readable image (" + stbi_failure_reason() + ")");
+  }
+  if (w > kMaxImageSide || h > kMaxImageSide || static_cast<long long>(w) * h > kMaxImagePixels) {
+    throw ImageError(path.string() + ": " + std::to_string(w) + "x" + std::to_string(h) +
+                     " pixels is over the limit (" + std::to_string(kMaxImageSide) +
+                     " a side, 8192x8192 in all)");
+  }
+  if (stbi_is_16_bit(path.c_str())) {
+    throw ImageError(path.string() + ": 16 bits per channel; only 8-bit images are read "
+                     "(convert it, e.g. with convert -depth 8)");
+  }
   stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
   if (!data) {
     throw ImageError(path.string() + ": not a readable image (" + stbi_failure_reason() + ")");

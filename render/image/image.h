@@ -32,7 +32,14 @@ class ImageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads PNG, JPEG, BMP, TGA (anything stb_image reads) as RGBA8.
+// The largest image loadImage decodes: 16384 on a side and 8192 x 8192 pixels in all
+// (256 MiB of RGBA), checked from the header before any pixel is decoded.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr long long kMaxImagePixels = 8192LL * 8192;
+
+// Reads PNG, JPEG, BMP, TGA (anything stb_image reads) as RGBA8. Throws ImageError naming
+// the file for a missing or corrupt file, one over the limits above, or 16 bits a channel
+// (everything here is 8-bit, and comparing at 8 bits would call different files "same").
 Image loadImage(const std::filesystem::path& path);
 
 // The PNG file's bytes (8-bit RGBA), in memory. Throws ImageError for an empty or malformed
