@@ -13,7 +13,7 @@ add_library(opensim_image
 add_library(opensim::image ALIAS opensim_image)
 target_include_directories(opensim_image PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 find_package(Threads REQUIRED)  # the FLIP map is filtered in strips on every core
-target_link_libraries(opensim_image PRIVATE Threads::Threads $<BUILD_INTERFACE:opensim_warnings>)
+target_link_libraries(opensim_image PUBLIC opensim::base PRIVATE Threads::Threads $<BUILD_INTERFACE:opensim_warnings>)
 
 # opensim::render — the GL context (EGL surfaceless, or OSMesa), shaders, textures, drawing, MP4.
 # OSMesa is optional (Mesa 25.1 removed it): AUTO builds it when pkg-config finds it.
@@ -66,7 +66,7 @@ endif()
 target_link_libraries(opensim_render
   PUBLIC opensim::image Eigen3::Eigen
   PRIVATE ${render_gl_pkgs} PkgConfig::GLEW PkgConfig::FFMPEG Threads::Threads $<BUILD_INTERFACE:opensim_warnings>)
-opensim_install_layer(opensim_image render/image NAME image FIND "find_dependency(Threads)" PC_LIBS -pthread)
+opensim_install_layer(opensim_image render/image NAME image LAYERS base FIND "find_dependency(Threads)" PC_LIBS -pthread)
 opensim_install_layer(opensim_render render LAYERS image
   FIND "find_dependency(Eigen3 3.4 NO_MODULE)" "find_dependency(Threads)"
        ${render_find_gl} "opensim_find_pkg(GLEW glew)"

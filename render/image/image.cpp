@@ -1,9 +1,9 @@
 #include "render/image/image.h"
 
+#include "base/output_file.h"
+
 #include <algorithm>
-#include <cstdio>
 #include <system_error>
-#include <unistd.h>
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -29,6 +29,18 @@ Image loadImage(const std::filesystem::path& path) {
     throw ImageError(path.string() + ": no such image file");
   }
   int w = 0, h = 0, channels = 0;
+  if (!stbi_info(path.c_str(), &w, &h, &channels)) {
+    throw ImageError(path.string() + ": not a readable image (" + stbi_failure_reason() + ")");
+  }
+  if (w > kMaxImageSide || h > kMaxImageSide || static_cast<long long>(w) * h > kMaxImagePixels) {
+    throw ImageError(path.string() + ": " + std::to_string(w) + "x" + std::to_string(h) +
+                     " pixels is over the limit (" + std::to_string(kMaxImageSide) +
+                     " a side, 8192x8192 in all)");
+  }
+  if (stbi_is_16_bit(path.c_str())) {
+    throw ImageError(path.string() + ": 16 bits per channel; only 8-bit images are read "
+                     "(convert it, e.g. with convert -depth 8)");
+  }
   stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
   if (!data) {
     throw ImageError(path.string() + ": not a readable image (" + stbi_failure_reason() + ")");
@@ -39,23 +51,32 @@ Image loadImage(const std::filesystem::path& path) {
   return img;
 }
 
-void writePngAtomic(const std::filesystem::path& path, const Image& image) {
+std::string encodePng(const Image& image, const std::string& label) {
   if (image.empty() || image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4) {
-    throw ImageError(path.string() + ": refusing to write an empty or malformed image");
+    throw ImageError(label + ": refusing to write an empty or malformed image");
   }
-  const std::filesystem::path tmp =
-      path.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
-  if (!stbi_write_png(tmp.c_str(), image.width, image.height, 4, image.rgba.data(),
-                      image.width * 4)) {
-    std::remove(tmp.c_str());
-    throw ImageError(path.string() + ": cannot write PNG (is the folder writable?)");
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(),
+                              image.width * 4)) {
+    throw ImageError(label + ": cannot encode the PNG (out of memory?)");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw ImageError(path.string() + ": cannot move the finished PNG into place: " + ec.message());
+  return png;
+}
+
+void writePngBytes(const std::filesystem::path& path, std::string_view png) {
+  try {
+    base::writeFileAtomic(path, png);
+  } catch (const base::OutputError& e) {
+    throw ImageError(e.what());
   }
+}
+
+void writePngAtomic(const std::filesystem::path& path, const Image& image) {
+  writePngBytes(path, encodePng(image, path.string()));
 }
 
 void flipRows(Image& image) {

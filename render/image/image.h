@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace opensim::image {
@@ -31,11 +32,26 @@ class ImageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads PNG, JPEG, BMP, TGA (anything stb_image reads) as RGBA8.
+// The largest image loadImage decodes: 16384 on a side and 8192 x 8192 pixels in all
+// (256 MiB of RGBA), checked from the header before any pixel is decoded.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr long long kMaxImagePixels = 8192LL * 8192;
+
+// Reads PNG, JPEG, BMP, TGA (anything stb_image reads) as RGBA8. Throws ImageError naming
+// the file for a missing or corrupt file, one over the limits above, or 16 bits a channel
+// (everything here is 8-bit, and comparing at 8 bits would call different files "same").
 Image loadImage(const std::filesystem::path& path);
 
-// Writes a PNG under a temporary name in the same folder, then renames it into place,
-// so a crash never leaves a half-written file under the final name.
+// The PNG file's bytes (8-bit RGBA), in memory. Throws ImageError for an empty or malformed
+// image; `label` names it.
+std::string encodePng(const Image& image, const std::string& label = "image");
+
+// Writes PNG bytes (from encodePng, perhaps with chunks added) through base::OutputFile:
+// a unique temporary beside `path`, checked writes, fsync, rename. A full disk or a special
+// file at `path` is an ImageError naming the path; the previous file stays.
+void writePngBytes(const std::filesystem::path& path, std::string_view png);
+
+// writePngBytes(path, encodePng(image)).
 void writePngAtomic(const std::filesystem::path& path, const Image& image);
 
 // Flips rows in place (GL reads bottom-up; PNG and Image are top-down).
