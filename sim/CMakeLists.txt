@@ -16,11 +16,13 @@ add_library(opensim_sim
   simulation.cpp
   spring.cpp
   spring_system.cpp
+  task_pool.cpp
   voxel_fields.cpp
 )
 add_library(opensim::sim ALIAS opensim_sim)
 target_include_directories(opensim_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(opensim_sim PUBLIC Eigen3::Eigen PRIVATE opensim_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(opensim_sim PUBLIC Eigen3::Eigen Threads::Threads PRIVATE opensim_warnings)
 # The random numbers must be the same bits everywhere: no fused multiply-add contraction.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(random.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -1,8 +1,12 @@
 #include "sim/forces.h"
 
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
+
+#include "sim/task_pool.h"
 
 namespace opensim::sim {
 namespace {
@@ -15,15 +19,12 @@ void checkFiniteNonNegative(double value, const char* what, const char* where) {
   }
 }
 
-// Shared loop of the two inverse-square pair forces: on j from i,
+// Rows [begin, end) of the two inverse-square pair forces' half loop: on j from i (j > i),
 // f_j += coupling(i, j) * (x_j - x_i) / r^3, f_i -= the same (Newton's third law).
 template <class Coupling>
-void accumulateInverseSquare(const Eigen::Matrix3Xd& x, double softening2, Coupling coupling,
-                             Eigen::Matrix3Xd& f) {
-  const Eigen::Index n = x.cols();
-  const double* px = x.data();
-  double* pf = f.data();
-  for (Eigen::Index i = 0; i < n; ++i) {
+void inverseSquareRows(const double* px, Eigen::Index n, Eigen::Index begin, Eigen::Index end,
+                       double softening2, Coupling coupling, double* pf) {
+  for (Eigen::Index i = begin; i < end; ++i) {
     const double xi = px[3 * i], yi = px[3 * i + 1], zi = px[3 * i + 2];
     double fx = 0.0, fy = 0.0, fz = 0.0;
     for (Eigen::Index j = i + 1; j < n; ++j) {
@@ -41,6 +42,53 @@ void accumulateInverseSquare(const Eigen::Matrix3Xd& x, double softening2, Coupl
     pf[3 * i + 1] += fy;
     pf[3 * i + 2] += fz;
   }
+}
+
+// The half loop is cut into row blocks of about equal pair counts, fixed by n alone, so the
+// order of every sum, and so its bits, is the same for any thread count. Block 0 adds into f,
+// the others into zeroed buffers that are then added to f in block order. Below
+// kBlockedFrom particles there is one block: the plain loop, as the demos' state hashes pin.
+constexpr Eigen::Index kBlockedFrom = 512;
+constexpr int kRowBlocks = 16;
+
+std::vector<Eigen::Index> rowBlockStarts(Eigen::Index n) {
+  const int blocks = n < kBlockedFrom ? 1 : kRowBlocks;
+  const std::int64_t total = std::int64_t(n) * (n - 1) / 2;
+  std::vector<Eigen::Index> start{0};
+  Eigen::Index row = 0;
+  std::int64_t pairs = 0;
+  for (int b = 1; b < blocks; ++b) {
+    const std::int64_t target = total * b / blocks;
+    while (row < n && pairs + (n - 1 - row) <= target) pairs += n - 1 - row++;
+    start.push_back(row);
+  }
+  start.push_back(n);
+  return start;
+}
+
+template <class Coupling>
+void accumulateInverseSquare(const Eigen::Matrix3Xd& x, double softening2, Coupling coupling,
+                             Eigen::Matrix3Xd& f) {
+  const Eigen::Index n = x.cols();
+  const std::vector<Eigen::Index> start = rowBlockStarts(n);
+  const int blocks = int(start.size()) - 1;
+  if (blocks == 1) return inverseSquareRows(x.data(), n, 0, n, softening2, coupling, f.data());
+  thread_local std::vector<double> buffers;
+  buffers.assign(size_t(3 * n * (blocks - 1)), 0.0);
+  double* partial = buffers.data();
+  double* pf = f.data();
+  taskPool().run(blocks, [&](int b) {
+    double* out = b == 0 ? pf : partial + 3 * n * (b - 1);
+    inverseSquareRows(x.data(), n, start[size_t(b)], start[size_t(b) + 1], softening2, coupling,
+                      out);
+  });
+  taskPool().run(kRowBlocks, [&](int c) {  // f += buffer 1, then buffer 2, ...: per element
+    const Eigen::Index lo = 3 * n * c / kRowBlocks, hi = 3 * n * (c + 1) / kRowBlocks;
+    for (int b = 1; b < blocks; ++b) {
+      const double* p = partial + 3 * n * (b - 1);
+      for (Eigen::Index k = lo; k < hi; ++k) pf[k] += p[k];
+    }
+  });
 }
 
 // Sum over pairs of coupling(i, j) / r.

@@ -4,3 +4,7 @@ add_executable(opensim_sim_bench
   sim_bench.cpp
 )
 target_link_libraries(opensim_sim_bench PRIVATE opensim::sim benchmark::benchmark opensim_warnings)
+# opensim_sim_scaling_bench: threads, neighbour grids and tree codes against their baselines.
+add_executable(opensim_sim_scaling_bench scaling_bench.cpp)
+target_link_libraries(opensim_sim_scaling_bench PRIVATE opensim::sim benchmark::benchmark
+                                                        opensim_warnings)

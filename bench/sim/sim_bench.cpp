@@ -15,6 +15,7 @@
 #include "sim/mesh.h"
 #include "sim/random.h"
 #include "sim/spring_system.h"
+#include "sim/task_pool.h"
 
 namespace {
 
@@ -165,6 +166,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  sim::setThreadCount(1);  // like for like with the one-threaded plain loops
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.printRatios();

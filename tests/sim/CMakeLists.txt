@@ -8,6 +8,7 @@ add_executable(opensim_sim_tests
   mesh_test.cpp
   random_test.cpp
   simulation_test.cpp
+  task_pool_test.cpp
   voxel_grid_test.cpp
 )
 target_link_libraries(opensim_sim_tests PRIVATE opensim::sim opensim::io GTest::gtest_main
