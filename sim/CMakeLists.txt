@@ -2,14 +2,18 @@
 # grids, meshes and spring systems. Eigen only: no GL, no files.
 add_library(opensim_sim
   behaviour.cpp
+  boids.cpp
   collision.cpp
+  curl_noise.cpp
   dormand_prince.cpp
   force.cpp
   force_jacobians.cpp
   forces.cpp
+  gas.cpp
   implicit_euler.cpp
   integrator.cpp
   mesh.cpp
+  neighbour_grid.cpp
   ode_solver.cpp
   particle_system.cpp
   random.cpp

@@ -1,11 +1,15 @@
 # opensim_sim_tests: the simulation core (sim/) and mesh loading (io/).
 add_executable(opensim_sim_tests
+  boids_test.cpp
   collision_test.cpp
+  curl_noise_test.cpp
   forces_test.cpp
+  gas_test.cpp
   integrator_convergence_test.cpp
   integrator_test.cpp
   mesh_io_test.cpp
   mesh_test.cpp
+  neighbour_grid_test.cpp
   random_test.cpp
   simulation_test.cpp
   task_pool_test.cpp

@@ -1,0 +1,53 @@
+#include "sim/boids.h"
+
+#include <stdexcept>
+
+#include "sim/task_pool.h"
+
+namespace opensim::sim {
+
+BoidsForce::BoidsForce(const BoidRules& r) : rules(r) {
+  if (!(r.radius > 0) || !(r.separation >= 0) || r.separation > r.radius)
+    throw std::invalid_argument("BoidsForce: need radius > 0 and 0 <= separation <= radius");
+}
+
+void BoidsForce::accumulate(const ParticleSystem& system, const Eigen::Matrix3Xd& x,
+                            const Eigen::Matrix3Xd& v, double, Eigen::Matrix3Xd& f) const {
+  const Eigen::Index n = x.cols();
+  if (n == 0) return;
+  grid_.build(x, rules.radius);
+  const BoidRules r = rules;
+  const double sep2 = r.separation * r.separation;
+  constexpr int kParts = 64;  // fixed by the rules, never by the thread count
+  taskPool().run(kParts, [&](int part) {
+    for (Eigen::Index i = n * part / kParts; i < n * (part + 1) / kParts; ++i) {
+      const Eigen::Vector3d xi = x.col(i), vi = v.col(i);
+      Eigen::Vector3d push = Eigen::Vector3d::Zero(), meanV = Eigen::Vector3d::Zero(),
+                      centre = Eigen::Vector3d::Zero();
+      int count = 0;
+      grid_.forEachNear(xi, r.radius, [&](int j, double d2) {
+        if (j == i) return;
+        ++count;
+        meanV += v.col(j);
+        centre += x.col(j);
+        if (d2 < sep2 && d2 > 0) push += (xi - x.col(j)) * (r.separation / d2);
+      });
+      Eigen::Vector3d a = r.separate * push;
+      if (count > 0) a += r.align * (meanV / count - vi) + r.cohere * (centre / count - xi);
+      const double speed = vi.norm();
+      if (speed > 0) a += r.speedRate * (r.cruise - speed) * vi / speed;
+      f.col(i) += system.masses()[i] * a;
+    }
+  });
+}
+
+double flockOrder(const Eigen::Matrix3Xd& v) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (Eigen::Index i = 0; i < v.cols(); ++i) {
+    const double s = v.col(i).norm();
+    if (s > 0) sum += v.col(i) / s;
+  }
+  return v.cols() == 0 ? 0 : sum.norm() / double(v.cols());
+}
+
+}  // namespace opensim::sim

@@ -1,0 +1,44 @@
+// An ideal gas in a box (thesis table of contents, "gases"; no listing): particles bounce
+// elastically off the six walls of [lo, hi], and optionally off each other as hard spheres
+// of `radius` (found with a NeighbourGrid) so speeds exchange and the Maxwell-Boltzmann
+// distribution sets in. The walls record the momentum they take, so the pressure is
+// measured as on a real container: P = (total |momentum| given to the walls) / (time x area).
+// A particle's centre reflects at the wall (point particles for the wall: V = box volume).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "sim/neighbour_grid.h"
+#include "sim/particle_system.h"
+
+namespace opensim::sim {
+
+class GasBox {
+ public:
+  // radius 0: no particle-particle contacts (the ideal gas of the textbook).
+  GasBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double radius = 0);
+
+  // After an integrator step of dt: contacts first, then the walls; advances the measured time.
+  void resolve(ParticleSystem& system, double dt);
+
+  double volume() const { return (hi_ - lo_).prod(); }
+  double wallArea() const;
+  double pressure() const;  // since construction or resetPressure()
+  void resetPressure();
+  long long contacts() const { return contacts_; }  // elastic collisions resolved so far
+
+ private:
+  void collideParticles(ParticleSystem& system);
+
+  Eigen::Vector3d lo_, hi_;
+  double radius_;
+  double impulse_ = 0, time_ = 0;
+  long long contacts_ = 0;
+  NeighbourGrid grid_;
+};
+
+// The temperature of the gas as k T = m <|v|^2> / 3 (equipartition, 3 degrees of freedom),
+// mass-weighted: k T = sum m |v|^2 / (3 n).
+double kineticTemperature(const ParticleSystem& system);
+
+}  // namespace opensim::sim
