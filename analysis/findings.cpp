@@ -201,20 +201,24 @@ std::string detailsMarkdown(const Report& r) {
 
   md << "\n## Tunnelling\n\nSign flips of the signed distance (a step that crossed the "
         "target and ended behind it) over seeded random shots.\n\n"
-     << "| method | triangle: flips / shots | plane: flips / shots | collisions |\n"
-        "|---|---|---|---|\n";
+     << "| method |";
+  for (Target target : kAllTargets) md << " " << targetName(target) << ": flips / shots |";
+  md << " collisions |\n|---|";
+  for ([[maybe_unused]] Target target : kAllTargets) md << "---|";
+  md << "---|\n";
   for (sim::Integrator m : sim::allIntegrators()) {
-    std::string triangle, plane;
+    md << "| " << sim::name(m) << " |";
     int responses = 0;
-    for (const TunnellingRow& t : r.tunnelling) {
-      if (t.label != sim::name(m)) continue;
-      const std::string cell =
-          std::to_string(t.result.signFlips) + " / " + std::to_string(t.result.shots);
-      (t.target == Target::Triangle ? triangle : plane) = cell;
-      responses += t.result.responses;
+    for (Target target : kAllTargets) {
+      std::string cell;
+      for (const TunnellingRow& t : r.tunnelling) {
+        if (t.label != sim::name(m) || t.target != target) continue;
+        cell = std::to_string(t.result.signFlips) + " / " + std::to_string(t.result.shots);
+        responses += t.result.responses;
+      }
+      md << " " << cell << " |";
     }
-    md << "| " << sim::name(m) << " | " << triangle << " | " << plane << " | " << responses
-       << " |\n";
+    md << " " << responses << " |\n";
   }
   return md.str();
 }

@@ -146,7 +146,7 @@ Report runReport(bool quick, std::ostream* log) {
 
   say("tunnelling ...\n");
   const int shots = quick ? 1000 : 10000;
-  for (Target target : {Target::Triangle, Target::Plane})
+  for (Target target : kAllTargets)
     for (sim::Integrator m : sim::allIntegrators())
       report.tunnelling.push_back(
           {target, std::string(sim::name(m)), shootAt(target, m, shots, 20240601u)});

@@ -22,34 +22,70 @@ void checkAlpha(double alpha, const char* where) {
   }
 }
 
-// How many times the normal speed one step's acceleration adds (g h) a bounce must exceed
-// to be resolved. Reflecting the position lifts the particle by up to (1 + alpha)|v_n| h,
-// worth g (1 + alpha)|v_n| h of energy, while the bounce dissipates (1 - alpha^2) v_n^2 / 2:
-// below |v_n| = 2 g h / (1 - alpha) the discrete bounce need not lose energy (and Euler
-// gains about 2 g h a flight), which ends in endless micro-bounces. 2.5 / (1 - alpha)
-// clears both, capped so that nearly elastic particles keep bouncing visibly; an elastic
-// one (alpha = 1) settles only when the step's own acceleration undoes the bounce.
-double restingFactor(double alpha) {
-  return alpha >= 1.0 ? 1.0 : std::min(2.5 / (1.0 - alpha), 25.0);
+// The signed distance from a plane along a path, d(t) = a0 + a1 t + a2 t^2 + a3 t^3.
+struct Cubic {
+  double a[4];
+  double at(double t) const { return a[0] + t * (a[1] + t * (a[2] + t * a[3])); }
+  double slope(double t) const { return a[1] + t * (2.0 * a[2] + 3.0 * t * a[3]); }
+  double curvature(double t) const { return 2.0 * a[2] + 6.0 * t * a[3]; }
+  Cubic flipped() const { return {{-a[0], -a[1], -a[2], -a[3]}}; }
+  // The Bernstein coefficients on [0, h] bound d there (the convex hull property).
+  double lowerBound(double h) const {
+    const double b1 = a[0] + a[1] * h / 3.0, b2 = b1 + (a[1] * h + a[2] * h * h) / 3.0;
+    return std::min({a[0], b1, b2, at(h)});
+  }
+  double upperBound(double h) const { return -flipped().lowerBound(h); }
+};
+
+Cubic distanceAlong(const StepPath& path, const Plane& plane) {
+  return {{plane.n.dot(path.c[0]) - plane.k, plane.n.dot(path.c[1]), plane.n.dot(path.c[2]),
+           plane.n.dot(path.c[3])}};
 }
 
-// The response shared by planes and triangles, `plane` oriented so the particle came from
-// its positive side and d1 = plane.signedDistance(x) <= 0. A bounce too slow for the step
-// to resolve is a resting contact: end on the plane with the normal velocity removed.
-void respond(const Plane& plane, double alpha, const Eigen::Vector3d& v0, Eigen::Vector3d& x,
-             Eigen::Vector3d& v) {
-  const double d1 = plane.signedDistance(x);
-  const double vn1 = plane.n.dot(v);
-  const double gained = vn1 - plane.n.dot(v0);  // normal velocity this step added
-  if (gained < 0.0 && std::abs(vn1) <= -restingFactor(alpha) * gained) {
-    x -= d1 * plane.n;
-    if (vn1 < 0.0) v -= vn1 * plane.n;
-    return;
+double pathTolerance(const Plane& plane, const StepPath& path) {
+  return contactTolerance(plane, path.c[0], path.position(path.h));
+}
+
+// The first time in [from, h] at which d, starting at d(from) >= -tol, enters the negative
+// side: on a piece where d decreases, to below -tol, or to <= 0 with a slope into it at h.
+// Exact to rounding: the pieces between d's turning points are monotone and bisected.
+std::optional<double> firstEntry(const Cubic& d, double from, double h, double tol) {
+  double points[4] = {from, h, h, h};
+  int count = 1;
+  // Turning points: 3 a3 t^2 + 2 a2 t + a1 = 0, in (from, h).
+  const double A = 3.0 * d.a[3], B = 2.0 * d.a[2], C = d.a[1];
+  double roots[2];
+  int found = 0;
+  if (std::abs(A) * h <= 1e-14 * (std::abs(B) + std::abs(C) / h)) {
+    if (B != 0.0) roots[found++] = -C / B;
+  } else {
+    const double disc = B * B - 4.0 * A * C;
+    if (disc >= 0.0) {
+      const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+      roots[found++] = q / A;
+      if (q != 0.0) roots[found++] = C / q;
+    }
   }
-  const State s = reflectDamped(plane, x, v, alpha);
-  x = s.x;
-  // Already moving out (it crossed while slowing down): reflecting v would send it back.
-  if (vn1 < 0.0) v = s.v;
+  std::sort(roots, roots + found);
+  for (int r = 0; r < found; ++r)
+    if (roots[r] > points[count - 1] && roots[r] < h) points[count++] = roots[r];
+  points[count++] = h;
+  for (int k = 0; k + 1 < count; ++k) {
+    const double p = points[k], q = points[k + 1];
+    const double dp = d.at(p), dq = d.at(q);
+    if (!(dq < dp)) continue;  // not moving in
+    if (!(dq < -tol || (q == h && dq <= 0.0 && d.slope(q) < 0.0))) continue;
+    if (dp <= 0.0) return p;
+    if (dq == 0.0) return q;
+    double lo = p, hi = q;  // d(lo) > 0 > d(hi)
+    for (int it = 0; it < 200; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (mid <= lo || mid >= hi) break;
+      (d.at(mid) > 0.0 ? lo : hi) = mid;
+    }
+    return lo;
+  }
+  return std::nullopt;
 }
 
 // The plane seen from the side x0 is on (or, on the plane, the side it moves away from).
@@ -58,10 +94,7 @@ Plane orientTowards(const Plane& plane, const Eigen::Vector3d& x0, const Eigen::
   const double d0 = plane.signedDistance(x0);
   const bool positive = d0 > tolerance || (d0 >= -tolerance && plane.signedDistance(x1) < d0);
   if (positive) return plane;
-  Plane flipped = plane;
-  flipped.n = -plane.n;
-  flipped.k = -plane.k;
-  return flipped;
+  return Plane(-plane.n, -plane.k);
 }
 
 }  // namespace
@@ -168,68 +201,184 @@ std::optional<SegmentHit> intersectSegment(const Triangle& triangle, const Eigen
   return hit;
 }
 
-PlaneCollider::PlaneCollider(const Plane& p, double restitution) : plane(p), alpha(restitution) {
-  checkAlpha(alpha, "PlaneCollider");
+StepPath StepPath::hermite(const Eigen::Vector3d& x0, const Eigen::Vector3d& u0,
+                           const Eigen::Vector3d& x1, const Eigen::Vector3d& u1, double h) {
+  const Eigen::Vector3d slope = (x1 - x0) / h;
+  return {{x0, u0, (3.0 * slope - 2.0 * u0 - u1) / h, (u0 + u1 - 2.0 * slope) / (h * h)}, h};
 }
 
-bool PlaneCollider::collide(const Eigen::Vector3d& x0, const Eigen::Vector3d& v0,
-                            Eigen::Vector3d& x, Eigen::Vector3d& v) const {
-  const double tol = contactTolerance(plane, x0, x);
-  const double d0 = plane.signedDistance(x0);
-  const double d1 = plane.signedDistance(x);
-  // One-sided: from the positive side (or on the plane) into or onto it, or ending on it
-  // with a velocity into it (Euler's step from rest on the plane moves x by h v = 0).
-  if (!(d0 >= -tol && d1 <= 0.0 && (d0 > d1 || (d1 >= -tol && plane.n.dot(v) < 0.0)))) return false;
-  respond(plane, alpha, v0, x, v);
-  return true;
+void StepPath::kick(double t, const Eigen::Vector3d& dv) {
+  c[0] -= t * dv;
+  c[1] += dv;
+}
+
+void StepPath::constrain(const Plane& plane) {
+  c[0] -= (plane.n.dot(c[0]) - plane.k) * plane.n;
+  for (int i = 1; i < 4; ++i) c[i] -= plane.n.dot(c[i]) * plane.n;
+}
+
+Collider::Collider(double restitution, const char* where) : alpha(restitution) {
+  checkAlpha(alpha, where);
+}
+
+PlaneCollider::PlaneCollider(const Plane& p, double restitution)
+    : Collider(restitution, "PlaneCollider"), plane(p) {}
+
+std::optional<SurfaceHit> PlaneCollider::firstContact(const StepPath& path, double from) const {
+  const Cubic d = distanceAlong(path, plane);
+  if (d.lowerBound(path.h) > 0.0) return std::nullopt;
+  const double tol = pathTolerance(plane, path);
+  if (d.at(from) < -tol) return std::nullopt;  // behind: one-sided
+  const auto t = firstEntry(d, from, path.h, tol);
+  if (!t) return std::nullopt;
+  return SurfaceHit{*t, plane};
 }
 
 TriangleCollider::TriangleCollider(const Triangle& t, double restitution, double insideTolerance,
                                    InsideTest insideTest)
-    : triangle(t), alpha(restitution), tolerance(insideTolerance), test(insideTest) {
-  checkAlpha(alpha, "TriangleCollider");
+    : Collider(restitution, "TriangleCollider"),
+      triangle(t),
+      tolerance(insideTolerance),
+      test(insideTest) {
   if (!(std::isfinite(tolerance) && tolerance >= 0.0))
     throw std::invalid_argument("TriangleCollider: tolerance must be finite and >= 0");
 }
 
-bool TriangleCollider::collide(const Eigen::Vector3d& x0, const Eigen::Vector3d& v0,
-                               Eigen::Vector3d& x, Eigen::Vector3d& v) const {
-  const double tol = contactTolerance(triangle.plane(), x0, x);
-  const Plane side = orientTowards(triangle.plane(), x0, x, tol);
-  const double d0 = side.signedDistance(x0);
-  const double d1 = side.signedDistance(x);
-  if (!(d0 >= -tol && d1 <= 0.0 && (d0 > d1 || (d1 >= -tol && side.n.dot(v) < 0.0)))) return false;
-  const double t = d0 > d1 ? std::clamp(d0 / (d0 - d1), 0.0, 1.0) : 1.0;
-  const Eigen::Vector3d point = x0 + t * (x - x0);
-  const bool inside = test == InsideTest::EdgeFunctions ? triangle.contains(point, tolerance)
-                                                        : triangle.containsByArea(point, tolerance);
-  if (!inside) return false;
-  respond(side, alpha, v0, x, v);
-  return true;
+std::optional<SurfaceHit> TriangleCollider::firstContact(const StepPath& path, double from) const {
+  const Plane& plane = triangle.plane();
+  const Cubic d = distanceAlong(path, plane);
+  if (d.lowerBound(path.h) > 0.0 || d.upperBound(path.h) < 0.0) return std::nullopt;
+  const double tol = pathTolerance(plane, path);
+  // A cubic crosses the plane at most three times: past a crossing outside the triangle,
+  // look again from the other side.
+  for (int crossing = 0; crossing < 3; ++crossing) {
+    const double d0 = d.at(from);
+    const double side = d0 > tol ? 1.0 : d0 < -tol ? -1.0
+                                     : d.slope(from) != 0.0 ? d.slope(from)
+                                                            : -d.curvature(from);
+    if (side == 0.0) return std::nullopt;
+    const Cubic oriented = side > 0.0 ? d : d.flipped();
+    const auto t = firstEntry(oriented, from, path.h, tol);
+    if (!t) return std::nullopt;
+    const Eigen::Vector3d point = path.position(*t);
+    const bool inside = test == InsideTest::EdgeFunctions ? triangle.contains(point, tolerance)
+                                                          : triangle.containsByArea(point, tolerance);
+    if (inside) {
+      if (side > 0.0) return SurfaceHit{*t, plane};
+      return SurfaceHit{*t, Plane(-plane.n, -plane.k)};
+    }
+    from = *t;  // on the plane there, moving to the far side: the next search starts there
+  }
+  return std::nullopt;
+}
+
+MeshCollider::MeshCollider(const Mesh& mesh, double restitution)
+    : Collider(restitution, "MeshCollider") {
+  mesh.validate();
+  for (const auto& t : mesh.triangles) {
+    triangles_.emplace_back(
+        Triangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]), restitution);
+    for (int c = 0; c < 3; ++c) bounds_.extend(mesh.vertices[t[c]]);
+  }
+}
+
+std::optional<SurfaceHit> MeshCollider::firstContact(const StepPath& path, double from) const {
+  // The path's Bezier control points bound it: skip meshes their box misses.
+  const double h = path.h;
+  Eigen::AlignedBox3d box(path.c[0]);
+  box.extend(path.c[0] + path.c[1] * h / 3.0);
+  box.extend(path.c[0] + (2.0 * path.c[1] * h + path.c[2] * h * h) / 3.0);
+  box.extend(path.position(h));
+  const double pad = 1e-9 * (1.0 + box.max().cwiseAbs().maxCoeff() + box.min().cwiseAbs().maxCoeff());
+  box.min().array() -= pad;
+  box.max().array() += pad;
+  if (!box.intersects(bounds_)) return std::nullopt;
+  std::optional<SurfaceHit> first;
+  for (const auto& triangle : triangles_) {
+    auto hit = triangle.firstContact(path, from);
+    if (hit && (!first || hit->t < first->t)) first = hit;
+  }
+  return first;
+}
+
+void ColliderList::setRestingLength(double length) {
+  if (!(std::isfinite(length) && length >= 0.0)) {
+    std::ostringstream msg;
+    msg << "ColliderList::setRestingLength: the length must be finite and >= 0, got " << length;
+    throw std::invalid_argument(msg.str());
+  }
+  restingLength_ = length;
 }
 
 int ColliderList::apply(ParticleSystem& system, const Eigen::Matrix3Xd& xBefore,
-                        const Eigen::Matrix3Xd& vBefore) const {
+                        const Eigen::Matrix3Xd& vBefore, double h, double endVelocityWeight,
+                        std::vector<Contact>* contacts) const {
   if (colliders_.empty()) return 0;
   Eigen::Matrix3Xd& xs = system.positions();
   Eigen::Matrix3Xd& vs = system.velocities();
   const auto& blocked = system.blockedFlags();
+  // The path's velocity is the stored one plus `lag` times the step's velocity change: a
+  // method that moves x with v at the start (Euler) or the end (symplectic Euler) of the
+  // step stores velocities half a step off its path's.
+  const double lag = endVelocityWeight - 0.5;
   int responses = 0;
   for (int i = 0; i < system.size(); ++i) {
     if (blocked[i]) continue;
-    Eigen::Vector3d x = xs.col(i), v = vs.col(i);
     const Eigen::Vector3d x0 = xBefore.col(i), v0 = vBefore.col(i);
-    bool changed = false;
-    for (const auto& collider : colliders_) {
-      if (collider->collide(x0, v0, x, v)) {
-        ++responses;
-        changed = true;
+    const Eigen::Vector3d x1 = xs.col(i), v1 = vs.col(i);
+    const Eigen::Vector3d shift = lag * (v1 - v0);
+    StepPath path = StepPath::hermite(x0, v0 + shift, x1, v1 + shift, h);
+    double from = 0.0;
+    int count = 0;
+    bool stopped = false;
+    Eigen::Vector3d restedOn[kMaxContactsPerStep];
+    int restedCount = 0;
+    for (;;) {
+      std::optional<SurfaceHit> hit;
+      int which = -1;
+      for (int c = 0; c < size(); ++c) {
+        auto h2 = colliders_[c]->firstContact(path, from);
+        if (h2 && (!hit || h2->t < hit->t)) hit = h2, which = c;
       }
+      if (!hit) break;
+      const Plane& surface = hit->surface;
+      if (count == kMaxContactsPerStep) {  // a bounded number of contacts: stop here
+        path = StepPath{{path.position(hit->t), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                         Eigen::Vector3d::Zero()}, h};
+        stopped = true;
+        break;
+      }
+      const Collider& collider = *colliders_[which];
+      const Eigen::Vector3d u = path.velocity(hit->t);
+      const double vn = std::min(surface.n.dot(u), 0.0);
+      const double gn = -surface.n.dot(path.acceleration(hit->t));
+      const double out = -collider.alpha * vn;
+      Eigen::Vector3d dv = -(1.0 + collider.alpha) * vn * surface.n;
+      const Eigen::Vector3d vt = u - surface.n.dot(u) * surface.n;
+      const double vtNorm = vt.norm();
+      if (collider.friction > 0.0 && vtNorm > 0.0)
+        dv -= std::min(vtNorm, collider.friction * (1.0 + collider.alpha) * -vn) / vtNorm * vt;
+      const bool resting =
+          gn > 0.0 && out <= std::sqrt(2.0 * gn * restingLength_) + std::abs(lag) * gn * h;
+      if (resting) {
+        path.kick(hit->t, dv - (dv.dot(surface.n)) * surface.n);  // friction only
+        path.constrain(surface);
+        restedOn[restedCount++] = surface.n;
+      } else {
+        path.kick(hit->t, dv);
+      }
+      if (contacts)
+        contacts->push_back({i, which, hit->t, path.position(hit->t), surface.n, -vn,
+                             resting ? 0.0 : out, resting});
+      ++count;
+      from = hit->t;
     }
-    if (changed) {
-      xs.col(i) = x;
-      vs.col(i) = v;
-    }
+    if (count == 0) continue;
+    responses += count;
+    xs.col(i) = path.position(h);
+    Eigen::Vector3d v = stopped ? Eigen::Vector3d::Zero() : Eigen::Vector3d(path.velocity(h) - shift);
+    for (int r = 0; r < restedCount && !stopped; ++r) v -= restedOn[r].dot(v) * restedOn[r];
+    vs.col(i) = v;
   }
   return responses;
 }

@@ -1,6 +1,6 @@
-// Collisions with planes and triangles (thesis 3.6, SPEC 2.5), with the corrected damped
-// velocity v = v' - (1 + alpha)(v'.n) n (SPEC 5, item 4). A collider sees each particle's
-// step as the segment from its position before the step to its position after.
+// Collisions with planes, triangles and meshes (thesis 3.6, SPEC 2.5), with the corrected
+// damped velocity v = v' - (1 + alpha)(v'.n) n (SPEC 5, item 4), applied at the moment of
+// impact found on the particle's path over the step (StepPath), not at its end.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "sim/mesh.h"
 #include "sim/particle_system.h"
 
 namespace opensim::sim {
@@ -83,21 +84,55 @@ class Triangle {
 std::optional<SegmentHit> intersectSegment(const Triangle& triangle, const Eigen::Vector3d& x0,
                                            const Eigen::Vector3d& x1, double tolerance = 0.0);
 
-// Applied to one particle after an integrator step. x0, v0: the state before the step;
-// x, v: after it, corrected in place. Returns true when it responded.
+// A particle's path over one step, t in [0, h]: the cubic x(t) = c0 + c1 t + c2 t^2 + c3 t^3
+// through the step's end positions with the path's velocities there (Hermite), so it is
+// exact for constant acceleration and third order otherwise.
+struct StepPath {
+  Eigen::Vector3d c[4];
+  double h;
+  static StepPath hermite(const Eigen::Vector3d& x0, const Eigen::Vector3d& u0,
+                          const Eigen::Vector3d& x1, const Eigen::Vector3d& u1, double h);
+  Eigen::Vector3d position(double t) const { return c[0] + t * (c[1] + t * (c[2] + t * c[3])); }
+  Eigen::Vector3d velocity(double t) const { return c[1] + t * (2.0 * c[2] + 3.0 * t * c[3]); }
+  Eigen::Vector3d acceleration(double t) const { return 2.0 * c[2] + 6.0 * t * c[3]; }
+  // A velocity change dv at time t: from t on the path moves dv (s - t) further.
+  void kick(double t, const Eigen::Vector3d& dv);
+  // Keeps the path in `plane` (its normal motion removed): a resting contact from now on.
+  void constrain(const Plane& plane);
+};
+
+// Where a path enters a collider: the time and the surface there, oriented so that the
+// particle came from its positive side.
+struct SurfaceHit {
+  double t;
+  Plane surface;
+};
+
+// One response: which particle, which collider (its index in the list), when (from the
+// step's start), where, the normal speeds into and out of the surface, and whether it
+// became a resting contact.
+struct Contact {
+  int particle, collider;
+  double time;
+  Eigen::Vector3d point, normal;
+  double speedIn, speedOut;
+  bool resting;
+};
+
+// A surface particles bounce off: alpha is the restitution (1 elastic, 0 stops the normal
+// motion), friction a Coulomb coefficient (the tangential velocity loses up to friction
+// times the normal impulse per unit mass, never reversing).
 class Collider {
  public:
   virtual ~Collider() = default;
-  virtual bool collide(const Eigen::Vector3d& x0, const Eigen::Vector3d& v0, Eigen::Vector3d& x,
-                       Eigen::Vector3d& v) const = 0;
-};
+  // The first time in [from, path.h] at which the path enters the surface, if any.
+  virtual std::optional<SurfaceHit> firstContact(const StepPath& path, double from) const = 0;
+  double alpha = 1.0;
+  double friction = 0.0;
 
-// Resting contact: a bounce too slow for the step to resolve, |v'.n| <= c(alpha) g_n h
-// with g_n h = -(v'.n - v0.n) the normal speed the step's own acceleration added, ends ON
-// the surface with its normal velocity removed, so bounces die out and a particle resting
-// on a plane under gravity neither jitters nor sinks. c = min(2.5 / (1 - alpha), 25), and
-// 1 for alpha = 1 (the reasoning is in collision.cpp). Tangential velocity is kept (no
-// friction). A step ending on the surface with a velocity into it responds too.
+ protected:
+  Collider(double restitution, const char* where);
+};
 
 // One-sided: particles coming from the positive side bounce; alpha = restitution.
 class PlaneCollider : public Collider {
@@ -105,28 +140,51 @@ class PlaneCollider : public Collider {
   // Throws std::invalid_argument for alpha outside [0, 1].
   PlaneCollider(const Plane& plane, double alpha = 1.0);
   Plane plane;
-  double alpha;
-  bool collide(const Eigen::Vector3d& x0, const Eigen::Vector3d& v0, Eigen::Vector3d& x,
-               Eigen::Vector3d& v) const override;
+  std::optional<SurfaceHit> firstContact(const StepPath& path, double from) const override;
 };
 
-// Two-sided; the response is the plane's, seen from the side the particle came from.
+// Two-sided; the response is the plane's, seen from the side the particle came from (on
+// the plane, the side it moves to).
 class TriangleCollider : public Collider {
  public:
   enum class InsideTest { EdgeFunctions, ThesisArea };
   TriangleCollider(const Triangle& triangle, double alpha = 1.0, double tolerance = 0.0,
                    InsideTest test = InsideTest::EdgeFunctions);
   Triangle triangle;
-  double alpha;
   double tolerance;  // a distance for EdgeFunctions, an area for ThesisArea
   InsideTest test;
-  bool collide(const Eigen::Vector3d& x0, const Eigen::Vector3d& v0, Eigen::Vector3d& x,
-               Eigen::Vector3d& v) const override;
+  std::optional<SurfaceHit> firstContact(const StepPath& path, double from) const override;
 };
 
-// The colliders of a scene, applied in order to every free particle after each step.
+// Every triangle of a mesh, two-sided (a closed mesh is a solid shell), behind a bounding
+// box test. Throws std::invalid_argument for an invalid mesh or a degenerate triangle.
+class MeshCollider : public Collider {
+ public:
+  MeshCollider(const Mesh& mesh, double alpha = 1.0);
+  std::optional<SurfaceHit> firstContact(const StepPath& path, double from) const override;
+
+ private:
+  std::vector<TriangleCollider> triangles_;
+  Eigen::AlignedBox3d bounds_;
+};
+
+// The colliders of a scene, applied in order of time to every free particle after each
+// step (Simulation::step): each particle's path over the step is followed to its first
+// contact with any collider, the velocity there becomes v - (1 + alpha)(v.n) n (tangential
+// part kept, less friction), and the rest of the step follows the kicked path, up to
+// kMaxContactsPerStep contacts a step (past that the particle stops at the last contact
+// point, so it never ends inside a collider).
+//
+// Resting contact: a rebound that would lift the particle less than restingLength() above
+// the surface (v_out^2 / (2 g_n), g_n the acceleration into it) ends its normal motion
+// there, and it slides on the surface for the rest of the step. For methods whose stored
+// velocity is off the path's by a share of the step's velocity change (Euler,
+// symplectic Euler: endVelocityWeight != 1/2), rebounds within that share of g_n h rest too.
 class ColliderList {
  public:
+  static constexpr int kMaxContactsPerStep = 16;
+  static constexpr double kDefaultRestingLength = 1e-6;  // metres: far below a pixel
+
   template <class C, class... Args>
   C& add(Args&&... args) {
     auto collider = std::make_shared<C>(std::forward<Args>(args)...);
@@ -136,13 +194,21 @@ class ColliderList {
   }
   int size() const { return static_cast<int>(colliders_.size()); }
   bool empty() const { return colliders_.empty(); }
-  // xBefore, vBefore: every particle's state before the step. Returns how many
-  // responses happened.
+  // Throws std::invalid_argument unless finite and >= 0.
+  void setRestingLength(double length);
+  double restingLength() const { return restingLength_; }
+
+  // xBefore, vBefore: every particle's state before a step of h; the system holds the state
+  // after it. endVelocityWeight: the integrator's (sim/integrator.h), which says how its
+  // stored velocities relate to the path's. Appends every contact to *contacts when given;
+  // returns how many there were.
   int apply(ParticleSystem& system, const Eigen::Matrix3Xd& xBefore,
-            const Eigen::Matrix3Xd& vBefore) const;
+            const Eigen::Matrix3Xd& vBefore, double h, double endVelocityWeight = 0.5,
+            std::vector<Contact>* contacts = nullptr) const;
 
  private:
   std::vector<std::shared_ptr<Collider>> colliders_;
+  double restingLength_ = kDefaultRestingLength;
 };
 
 }  // namespace opensim::sim

@@ -4,6 +4,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -13,106 +14,82 @@
 namespace opensim::sim {
 namespace {
 
-constexpr std::array<Integrator, 8> kAll = {Integrator::Euler,           Integrator::Heun,
-                                            Integrator::Midpoint,        Integrator::RK4,
-                                            Integrator::SymplecticEuler, Integrator::VelocityVerlet,
-                                            Integrator::Dopri5,          Integrator::ImplicitEuler};
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+// Every fact about each method, in the order of the enum. stable: the largest omega h
+// at which a step does not amplify the oscillator x'' = -omega^2 x - 2 zeta omega x',
+// undamped and at zeta = 0.1 (docs/accuracy/stability.csv; implicit Euler has no limit).
+constexpr std::array<IntegratorFacts, 8> kFacts = {{
+    {Integrator::Euler, "euler", {}, 1, 1, false, false, 0.0, 0.0, 0.2},
+    {Integrator::Heun, "heun", {"modified-euler", "rk2"}, 2, 2, false, false, 0.5, 0.0, 1.049755},
+    {Integrator::Midpoint, "midpoint", {}, 2, 2, false, false, 0.5, 0.0, 1.049755},
+    {Integrator::RK4, "rk4", {}, 4, 4, false, false, 0.5, 2.828427, 2.950853},
+    {Integrator::SymplecticEuler, "symplectic-euler", {}, 1, 1, true, false, 1.0, 2.0, 1.809975},
+    {Integrator::VelocityVerlet, "velocity-verlet", {}, 2, 2, true, false, 0.5, 2.0, 1.843512},
+    {Integrator::Dopri5, "dopri5", {"dormand-prince"}, 5, 6, false, true, 0.5, 0.997189,
+     2.681407},
+    {Integrator::ImplicitEuler, "implicit-euler", {"backward-euler"}, 1, 1, true, false, 1.0,
+     kUnbounded, kUnbounded},
+}};
+
+constexpr std::array<Integrator, 8> kAll = [] {
+  std::array<Integrator, 8> all{};
+  for (std::size_t i = 0; i < kFacts.size(); ++i) all[i] = kFacts[i].method;
+  return all;
+}();
 
 std::string validNames() {
-  std::string names;
-  for (Integrator m : kAll) {
-    if (!names.empty()) names += ", ";
-    names += name(m);
+  std::string names, aliases;
+  for (const auto& f : kFacts) {
+    names += (names.empty() ? "" : ", ") + std::string(f.name);
+    for (std::string_view alias : f.aliases)
+      if (!alias.empty())
+        aliases += (aliases.empty() ? "" : ", ") + std::string(alias) + " for " + std::string(f.name);
   }
-  return names +
-         " (also modified-euler and rk2 for heun, dormand-prince for dopri5, backward-euler for "
-         "implicit-euler)";
+  return names + " (also " + aliases + ")";
 }
 
 }  // namespace
+
+const IntegratorFacts& facts(Integrator method) {
+  return kFacts[static_cast<std::size_t>(method)];
+}
 
 std::span<const Integrator> allIntegrators() {
   return kAll;
 }
 
 std::string_view name(Integrator method) {
-  switch (method) {
-    case Integrator::Euler:
-      return "euler";
-    case Integrator::Heun:
-      return "heun";
-    case Integrator::Midpoint:
-      return "midpoint";
-    case Integrator::RK4:
-      return "rk4";
-    case Integrator::SymplecticEuler:
-      return "symplectic-euler";
-    case Integrator::VelocityVerlet:
-      return "velocity-verlet";
-    case Integrator::Dopri5:
-      return "dopri5";
-    case Integrator::ImplicitEuler:
-      return "implicit-euler";
-  }
-  return "unknown";
+  return facts(method).name;
 }
 
 Integrator parseIntegrator(std::string_view text) {
   std::string key(text);
   for (char& c : key)
     c = c == '_' ? '-' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (Integrator m : kAll)
-    if (key == name(m)) return m;
-  if (key == "modified-euler" || key == "rk2") return Integrator::Heun;
-  if (key == "dormand-prince") return Integrator::Dopri5;
-  if (key == "backward-euler") return Integrator::ImplicitEuler;
+  for (const auto& f : kFacts) {
+    if (key == f.name) return f.method;
+    for (std::string_view alias : f.aliases)
+      if (!alias.empty() && key == alias) return f.method;
+  }
   throw std::invalid_argument("unknown integrator '" + std::string(text) +
                               "'; valid names: " + validNames());
 }
 
 int order(Integrator method) {
-  switch (method) {
-    case Integrator::Euler:
-    case Integrator::SymplecticEuler:
-    case Integrator::ImplicitEuler:
-      return 1;
-    case Integrator::Heun:
-    case Integrator::Midpoint:
-    case Integrator::VelocityVerlet:
-      return 2;
-    case Integrator::RK4:
-      return 4;
-    case Integrator::Dopri5:
-      return 5;
-  }
-  return 0;
+  return facts(method).order;
 }
 
 int forceEvaluationsPerStep(Integrator method) {
-  switch (method) {
-    case Integrator::Euler:
-    case Integrator::SymplecticEuler:
-    case Integrator::ImplicitEuler:
-      return 1;
-    case Integrator::Heun:
-    case Integrator::Midpoint:
-    case Integrator::VelocityVerlet:
-      return 2;
-    case Integrator::RK4:
-      return 4;
-    case Integrator::Dopri5:
-      return 6;
-  }
-  return 0;
+  return facts(method).evaluations;
 }
 
 bool needsSecondOrderSystem(Integrator method) {
-  return method == Integrator::SymplecticEuler || method == Integrator::VelocityVerlet ||
-         method == Integrator::ImplicitEuler;
+  return facts(method).needsSecondOrderSystem;
 }
 
 bool isAdaptive(Integrator method) {
-  return method == Integrator::Dopri5;
+  return facts(method).adaptive;
 }
 
 std::optional<std::string> unsupportedReason(Integrator method, const ForceSet& forces,

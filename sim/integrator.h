@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -32,6 +33,25 @@ enum class Integrator {
 };
 
 class ImplicitEuler;
+
+// What is known of each method, in one table (sim/integrator.cpp).
+struct IntegratorFacts {
+  Integrator method;
+  std::string_view name;                    // for the command line
+  std::array<std::string_view, 2> aliases;  // also accepted by parseIntegrator ("" unused)
+  int order;                                // of one step (Dopri5: its fixed step, 5)
+  int evaluations;                          // force evaluations per fixed step
+  bool needsSecondOrderSystem;              // position/velocity systems only
+  bool adaptive;                            // Solver::advance picks its own steps
+  // Where the position update takes its velocity within the step, as a share w of the
+  // velocity change (x+ - x = h (v + w (v+ - v)) under constant acceleration): 0 Euler,
+  // 1 symplectic and implicit Euler, 1/2 the rest. Colliders use it (ColliderList::apply).
+  double endVelocityWeight;
+  // The largest omega h at which the oscillator x'' = -omega^2 x - 2 zeta omega x' does not
+  // grow, at zeta = 0 and at zeta = 0.1 (measured: docs/accuracy/stability.csv).
+  double stableOmegaH, stableOmegaHDamped;
+};
+const IntegratorFacts& facts(Integrator method);
 
 // Every integrator, in the order above.
 std::span<const Integrator> allIntegrators();

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sim/collision.h"
 #include "sim/force.h"
@@ -19,8 +20,9 @@
 
 namespace opensim::sim {
 
-// The state became non-finite: what() names the time, the particle, the integrator and
-// suggests a smaller step or another integrator.
+// The state became non-finite: what() names the step, the time, the first free particle
+// that went non-finite and the integrator, and suggests a smaller step or the integrators
+// stable at larger steps than this one.
 class SimulationError : public std::runtime_error {
  public:
   SimulationError(const std::string& message, double time, int particle)
@@ -59,8 +61,11 @@ class Simulation {
   void step(double dt);
   // `steps` steps of dt.
   void run(int steps, double dt);
-  // Collisions counted during the last step.
+  // Collisions counted during the last step, and each contact (sim/collision.h).
   int lastCollisions() const { return lastCollisions_; }
+  const std::vector<Contact>& lastContacts() const { return lastContacts_; }
+  // Steps taken since construction (the step a SimulationError names).
+  long long steps() const { return steps_; }
 
   double time() const { return system_.time(); }
   double kineticEnergy() const;
@@ -76,6 +81,8 @@ class Simulation {
   Solver solver_;
   Eigen::Matrix3Xd xBefore_, vBefore_;
   int lastCollisions_ = 0;
+  std::vector<Contact> lastContacts_;
+  long long steps_ = 0;
   int validatedSize_ = -1;
   int validatedForces_ = -1;
 };

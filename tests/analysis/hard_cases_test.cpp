@@ -93,14 +93,23 @@ TEST(HardCases, ImplicitEulerHoldsStiffRopeAndClothAtTheFrameStepWhereExplicitMe
   }
 }
 
-TEST(HardCases, NoTunnellingThroughTheThinTriangleOrThePlane) {
-  for (Target target : {Target::Triangle, Target::Plane}) {
+TEST(HardCases, NoTunnellingThroughTheThinTriangleThePlaneABoxOrAMesh) {
+  for (Target target : kAllTargets) {
     for (Integrator m : sim::allIntegrators()) {
       const TunnellingResult r = shootAt(target, m, 10000, 7u);
-      EXPECT_EQ(r.signFlips, 0) << sim::name(m);
-      EXPECT_GE(r.responses, 10000) << "every shot hits";
+      EXPECT_EQ(r.signFlips, 0) << sim::name(m) << " " << targetName(target);
+      EXPECT_GE(r.responses, 10000) << "every shot hits " << targetName(target);
       EXPECT_GE(r.maxStepOverDistance, 500.0) << "some steps are far longer than the distance";
     }
+  }
+}
+
+// 10^5 shots on each target with the thesis's RK4, at speeds up to 150 km/s.
+TEST(HardCases, NoTunnellingInAHundredThousandShots) {
+  for (Target target : kAllTargets) {
+    const TunnellingResult r = shootAt(target, Integrator::RK4, 100000, 11u);
+    EXPECT_EQ(r.signFlips, 0) << targetName(target);
+    EXPECT_GE(r.responses, 100000) << targetName(target);
   }
 }
 

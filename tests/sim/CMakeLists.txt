@@ -1,6 +1,7 @@
 # opensim_sim_tests: the simulation core (sim/) and mesh loading (io/).
 add_executable(opensim_sim_tests
   collision_test.cpp
+  impact_test.cpp
   forces_test.cpp
   integrator_convergence_test.cpp
   integrator_test.cpp

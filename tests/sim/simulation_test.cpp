@@ -56,6 +56,12 @@ TEST(Simulation, RefusesBadSteps) {
   EXPECT_EQ(sim.time(), 0.0);
 }
 
+// Whether a blow-up message suggests `m` in its list of methods stable at larger steps.
+bool suggests(const std::string& what, Integrator m) {
+  const std::string item = std::string(name(m)) + " (stable";
+  return what.find(": " + item) != std::string::npos || what.find(", " + item) != std::string::npos;
+}
+
 // Two like charges on top of each other: an infinite force. The step must stop with an
 // error naming time, particle and integrator, and keep the last finite state.
 TEST(Simulation, NonFiniteStateStopsWithAnErrorAndKeepsTheLastFiniteState) {
@@ -72,22 +78,52 @@ TEST(Simulation, NonFiniteStateStopsWithAnErrorAndKeepsTheLastFiniteState) {
     FAIL() << "no error";
   } catch (const SimulationError& e) {
     const std::string what = e.what();
-    EXPECT_EQ(what.rfind("simulation state became non-finite in the step from t = 0.5 to t = "
-                         "0.75: particle 0 has position (",
+    EXPECT_EQ(what.rfind("simulation state became non-finite in step 2 (from t = 0.5 to t = "
+                         "0.75): particle 0 has position (",
                          0),
               0u)
         << what;
     EXPECT_NE(what.find("nan"), std::string::npos) << what;
-    EXPECT_NE(std::string(e.what()).find("under the midpoint integrator with dt = 0.25; try a "
-                                         "smaller step or another integrator"),
+    EXPECT_NE(what.find("under the midpoint integrator with dt = 0.25; try a smaller step"),
               std::string::npos)
-        << e.what();
+        << what;
+    // Suggests only methods stable at larger steps than midpoint, never midpoint itself.
+    EXPECT_NE(what.find("rk4 (stable to omega h = 2.95"), std::string::npos) << what;
+    EXPECT_NE(what.find("implicit-euler (stable to omega h = any)"), std::string::npos) << what;
+    EXPECT_FALSE(suggests(what, Integrator::Euler)) << what;
+    EXPECT_FALSE(suggests(what, Integrator::Midpoint)) << what;
+    EXPECT_TRUE(suggests(what, Integrator::SymplecticEuler)) << what;
     EXPECT_EQ(e.particle(), 0);
     EXPECT_EQ(e.time(), 0.5);
   }
   EXPECT_EQ(sim.stateHash(), hash) << "the state before the failed step is kept";
   EXPECT_EQ(sim.time(), 0.5);
   EXPECT_TRUE(sim.particles().positions().allFinite());
+}
+
+// An infinite force on a pinned particle (times its zero inverse mass: NaN) is no blow-up;
+// the error names the first FREE particle that went non-finite, and never suggests the
+// method in use.
+TEST(Simulation, ABlowUpNamesTheFirstFreeParticleNotAPinnedOne) {
+  for (Integrator m : {Integrator::RK4, Integrator::Euler}) {
+    Simulation sim(m);
+    sim.particles().add({0, 0, 0}, {0, 0, 0}, 1.0, 1.0);
+    sim.particles().block(0);
+    sim.particles().add({0, 0, 0}, {0, 0, 0}, 1.0, 1.0);  // on top of the pinned one
+    sim.forces().add<PairwiseCoulomb>(200.0);
+    try {
+      sim.step(0.1);
+      FAIL() << "no error";
+    } catch (const SimulationError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(e.particle(), 1) << what;
+      EXPECT_NE(what.find("step 0 "), std::string::npos) << what;
+      EXPECT_NE(what.find("particle 1 has"), std::string::npos) << what;
+      EXPECT_FALSE(suggests(what, m)) << what;
+      EXPECT_TRUE(suggests(what, Integrator::ImplicitEuler)) << what;
+    }
+    EXPECT_TRUE(sim.particles().positions().allFinite());
+  }
 }
 
 TEST(Simulation, StateHashIsFnv1aAndRunsAreDeterministic) {
