@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <stdexcept>
 
 #include "render/renderer.h"
@@ -26,23 +27,44 @@ std::string stillName(const std::string& demo, int frame) {
 namespace {
 std::string timeAndSolver(const Demo& demo) {
   char buf[128];
-  std::snprintf(buf, sizeof buf, "t = %6.2f s   %s", demo.time(), demo.solverLabel().c_str());
+  std::snprintf(buf, sizeof buf, "t = %.2f s   %s", demo.time(), demo.solverLabel().c_str());
   return buf;
 }
 }  // namespace
 
-void drawTitle(render::Renderer& r, const DemoInfo& info, const Demo& demo, int height) {
-  const float big = std::max(10.0f, float(height) / 24.0f),
-              small = std::max(8.0f, float(height) / 34.0f);
-  const int margin = std::max(4, height / 40);
+TitleSizes titleSizes(int height) {
+  // DejaVu's capitals are 0.63 of the line height: height / 19 makes them 3.3 % of the frame.
+  const float h = float(height);
+  return {std::max(10.0f, h / 19), std::max(8.0f, h / 30), std::max(4, height / 40)};
+}
+
+void drawTitle(render::Renderer& r, const DemoInfo& info, const Demo& demo, int height,
+               const Overlays& overlays) {
+  const TitleSizes size = titleSizes(height);
   const render::Color white(1, 1, 1, 0.95f), grey(0.8f, 0.85f, 0.9f, 0.85f);
-  r.drawText(margin, margin, info.title + "  (thesis " + info.section + ")", big, white);
-  r.drawText(margin, margin + int(big * 1.3f), timeAndSolver(demo), small, grey);
+  r.drawText(size.margin, size.margin, info.title + "  (thesis " + info.section + ")", size.title,
+             white);
+  r.drawText(size.margin, size.margin + int(size.title * 1.2f), timeAndSolver(demo), size.line,
+             grey);
+  // The legend of the overlays that are on, bottom left, each in its overlay's colour.
+  const struct {
+    bool on;
+    const char* label;
+    const render::Color& colour;
+  } legend[] = {{overlays.velocities, "→ velocity", render::palette::velocity},
+                {overlays.forces, "→ force", render::palette::force},
+                {overlays.springs, "— springs", render::palette::spring}};
+  int y = height - size.margin - int(size.line);
+  for (auto it = std::rbegin(legend); it != std::rend(legend); ++it) {
+    if (!it->on) continue;
+    r.drawText(size.margin, y, it->label, size.line, it->colour);
+    y -= int(size.line * 1.15f);
+  }
 }
 
 image::Image drawFrame(const DemoInfo& info, const Demo& demo, DrawContext& context) {
   demo.draw(context);
-  drawTitle(context.renderer, info, demo, context.height);
+  drawTitle(context.renderer, info, demo, context.height, context.overlays);
   return context.renderer.finishFrame();
 }
 

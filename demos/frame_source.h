@@ -19,8 +19,16 @@ int frameAt(double seconds, int fps, int frames);
 // The still's file name: "<demo>_<frame, 5 digits>.png", e.g. "charges_00045.png".
 std::string stillName(const std::string& demo, int frame);
 
-// The title overlay: demo title and thesis section, then the time and solver line.
-void drawTitle(render::Renderer& renderer, const DemoInfo& info, const Demo& demo, int height);
+// Text sizes in pixels (line heights) for a frame `height` pixels high.
+struct TitleSizes {
+  float title, line;
+  int margin;
+};
+TitleSizes titleSizes(int height);
+// The title overlay: demo title and thesis section, then the time and solver line, and a
+// legend of the overlays that are on.
+void drawTitle(render::Renderer& renderer, const DemoInfo& info, const Demo& demo, int height,
+               const Overlays& overlays);
 // demo.draw, drawTitle, then the read-back: the frame as the program writes it.
 image::Image drawFrame(const DemoInfo& info, const Demo& demo, DrawContext& context);
 

@@ -57,9 +57,9 @@ std::string ParticleDemo::solverLabel() const {
   // An adaptive method picks its own steps inside each dt (never past a frame boundary).
   const std::string method(sim::name(sim_.integrator()));
   if (sim::isAdaptive(sim_.integrator())) {
-    std::snprintf(buf, sizeof buf, "%s adaptive within dt %g", method.c_str(), maxDt_);
+    std::snprintf(buf, sizeof buf, "%s adaptive within Δt %g", method.c_str(), maxDt_);
   } else {
-    std::snprintf(buf, sizeof buf, "%s, dt %g", method.c_str(), maxDt_);
+    std::snprintf(buf, sizeof buf, "%s, Δt %g", method.c_str(), maxDt_);
   }
   return buf;
 }

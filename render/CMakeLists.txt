@@ -23,6 +23,7 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswsc
 add_library(opensim_render
   camera.cpp
   context.cpp
+  font.cpp
   interrupt.cpp
   mp4_writer.cpp
   renderer.cpp

@@ -50,7 +50,7 @@ Renderer::Renderer(OffscreenContext& context, const std::filesystem::path& shade
   impl_->sphere = load("sphere.vert", "lit.frag");
   impl_->sprite = load("sprite.vert", "sprite.frag");
   impl_->line = load("line.vert", "flat.frag");
-  impl_->text = load("text.vert", "flat.frag");
+  impl_->text = load("glyph.vert", "glyph.frag");
   impl_->createBuffers();
   impl_->softSpot = std::make_unique<Texture>(softSpotImage(64));
 }

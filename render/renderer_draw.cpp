@@ -111,7 +111,9 @@ void Renderer::Impl::createBuffers() {
   glGenBuffers(1, &textIndices);
   glBindBuffer(GL_ARRAY_BUFFER, textVertices);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 16, nullptr);  // stb_easy_font's layout
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 16, nullptr);  // pixel x, y
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 16, reinterpret_cast<void*>(8));  // atlas u, v
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, textIndices);
   glBindVertexArray(0);
 }

@@ -12,6 +12,8 @@
 
 namespace opensim::render {
 
+struct GlyphAtlas;  // renderer_text.cpp
+
 struct Renderer::Impl {
   OffscreenContext& context;
   std::unique_ptr<ShaderProgram> background, mesh, sphere, sprite, line, text;
@@ -30,6 +32,7 @@ struct Renderer::Impl {
   GLuint lineVao = 0, lineEndpoints = 0;
   GLuint textVao = 0, textVertices = 0, textIndices = 0;
   GLsizei textIndexCapacity = 0;
+  std::shared_ptr<GlyphAtlas> glyphs;  // made on the first drawText
 
   // The background gradient, painted once into its own buffer and copied every frame.
   GLuint backgroundFbo = 0, backgroundColor = 0;

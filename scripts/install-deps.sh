@@ -6,6 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev                                   # sim/
   libosmesa6-dev libglew-dev libstb-dev           # render/
+  fonts-dejavu-core                               # the overlay text font (render/font.cpp)
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libassimp-dev                                   # meshes
   libcli11-dev                                    # the opensim program

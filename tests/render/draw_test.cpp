@@ -221,7 +221,7 @@ TEST_F(DrawTest, SpheresPointsLinesAndTextCoverWhereTheyAre) {
   renderer.drawPoints(point, 6, {0, 1, 0, 1});
   const std::vector<Vec3f> line = {{-8, -3, 0}, {8, -3, 0}};
   renderer.drawLines(line, {1, 0, 0, 1}, 3);
-  renderer.drawText(2, 50, "HI", 12, {1, 1, 1, 1});  // 12 px: one font unit per pixel
+  renderer.drawText(2, 50, "HI", 12, {1, 1, 1, 1});  // a 12 px line
   const image::Image img = renderer.finishFrame();
   EXPECT_GT(img.pixel(column(-5), row(5))[0], 40) << "sphere centre is lit";
   EXPECT_EQ(at(img, column(-5), row(8.5f)).r, 0) << "above the sphere";
