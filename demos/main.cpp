@@ -10,7 +10,9 @@
 #include "demos/accuracy_command.h"
 #include "demos/compare_command.h"
 #include "demos/demo.h"
+#include "demos/gallery.h"
 #include "demos/render_job.h"
+#include "demos/runs_command.h"
 #include "demos/solver_choice.h"
 
 namespace od = opensim::demos;
@@ -159,7 +161,7 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
   od::checkSettings(demos, options.settings);  // bad input fails before anything is written
   if (!tolerance.empty()) chooseSolvers(demos, options, tolerance);
   const auto results = od::renderDemos(demos, options);
-  od::writeIndexPage(options.out, results);
+  od::writeGallery(options.out);
   int failures = 0;
   double total = 0;
   std::printf("\n%-16s %7s %9s %8s\n", "DEMO", "FRAMES", "SECONDS", "FPS");
@@ -216,6 +218,8 @@ int main(int argc, char** argv) {
   render->add_flag("--every-frame", options.everyFrame, "Write a PNG of every frame");
   bool noVideo = false;
   render->add_flag("--no-video", noVideo, "Write PNGs only");
+  render->add_option("--export", options.exportFormat, "Write each frame's particles: csv or ply")
+      ->check(CLI::IsMember({"csv", "ply"}));
   render->add_option("--shaders", options.shaders, "Shader folder (default: located)");
   std::vector<std::string> tolerance;  // checked by parseTolerance: a bad value is named
   render->add_option("--tolerance", tolerance,
@@ -232,6 +236,7 @@ int main(int argc, char** argv) {
 
   od::addCompareCommand(app, [&](int code) { exitCode = code; });
   od::addBenchCommand(app, [&](int code) { exitCode = code; });
+  od::addRunsCommand(app, [&](int code) { exitCode = code; });
 
   try {
     app.parse(argc, argv);

@@ -7,13 +7,17 @@
 #include <set>
 #include <unistd.h>
 
+#include "demos/catalogue.h"
+#include "demos/export.h"
 #include "demos/frame_source.h"
 #include "demos/progress.h"
+#include "demos/run_record.h"
 #include "render/context.h"
 #include "render/interrupt.h"
 #include "render/mp4_writer.h"
 #include "render/renderer.h"
 #include "render/image/image.h"
+#include "render/image/png_text.h"
 
 #ifndef OPENSIM_SOURCE_SHADERS
 #define OPENSIM_SOURCE_SHADERS ""
@@ -27,26 +31,30 @@ namespace {
 
 DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Renderer& renderer,
                      const Assets& assets, Progress& progress) {
-  DemoResult result{info.name, 0, 0, {}, {}, {}};
+  DemoResult result;
+  result.name = info.name;
   const auto started = Clock::now();
   auto settings = settingsFor(info, opt.settings);
   if (const auto chosen = opt.demoSettings.find(info.name); chosen != opt.demoSettings.end())
     settings.insert(settings.end(), chosen->second.begin(), chosen->second.end());
   auto demo = info.make(settings, assets);
-
-  const double seconds = opt.seconds.value_or(info.defaultSeconds);
-  const int frames = frameCount(seconds, opt.fps);
+  RunRecord record = describeRun(info, settings, opt);
+  const int frames = record.frames;
   std::set<int> stillFrames;
-  for (double t : opt.stillTimes.value_or(info.stillTimes)) {
-    stillFrames.insert(frameAt(t, opt.fps, frames));
-  }
-  const fs::path dir = opt.out / info.name;
-  fs::create_directories(dir);
+  for (const auto& still : record.stills) stillFrames.insert(still.first);
+  RunFolder folder(opt.out, record.folderName(), info.name);
+  const ExportFormat exportFormat = parseExportFormat(opt.exportFormat);
+  const fs::path dir = folder.working();
+  const std::vector<image::TextChunk> pngText = {{"Comment", record.parameterText()},
+                                                 {"Software", "OpenSIM " + programVersion()}};
 
   std::optional<render::Mp4Writer> video;
   if (opt.video) {
     result.video = dir / (info.name + ".mp4");
-    video.emplace(result.video, opt.width, opt.height, render::VideoOptions{opt.fps});
+    render::VideoOptions videoOptions;
+    videoOptions.fps = opt.fps;
+    videoOptions.comment = record.parameterText();
+    video.emplace(result.video, opt.width, opt.height, videoOptions);
   }
   const Overlays overlays = opt.overlays.value_or(Overlays::parse(info.defaultOverlays));
   DrawContext context{renderer, overlays, assets, opt.width, opt.height};
@@ -55,12 +63,21 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
   for (int frame = 0; frame < frames; ++frame) {
     if (render::interrupted()) {
       if (video) video->finish();  // keep a playable video of the frames done so far
-      throw std::runtime_error("interrupted after " + std::to_string(frame) + " frames");
+      folder.keepInterrupted();
+      throw std::runtime_error("interrupted after " + std::to_string(frame) + " frames (kept in " +
+                               (opt.out / (record.folderName() + "-interrupted")).string() + ")");
     }
+    const auto stepStart = Clock::now();
+    source.advanceTo(frame);
+    const auto drawStart = Clock::now();
     image::Image img = source.render(frame, context);  // frame i shows t = i / fps
+    if (exportFormat != ExportFormat::None)
+      exportFrame(exportFormat, dir, info.name, frame, source.demo().particles());
+    record.simulateSeconds += std::chrono::duration<double>(drawStart - stepStart).count();
+    record.drawSeconds += std::chrono::duration<double>(Clock::now() - drawStart).count();
     if (opt.everyFrame || stillFrames.count(frame)) {
       result.stills.push_back(dir / stillName(info.name, frame));
-      image::writePngAtomic(result.stills.back(), img);
+      image::writePngWithText(result.stills.back(), img, pngText);
     }
     if (video) video->addFrame(std::move(img));
     result.frames = frame + 1;
@@ -69,6 +86,13 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
   if (video) video->finish();
   progress.finish();
   result.wallSeconds = std::chrono::duration<double>(Clock::now() - started).count();
+  finishRecord(record, source.demo(), dir, result.wallSeconds, video ? video->encodeSeconds() : 0);
+  writeRunRecord(dir, record);
+  folder.commit();
+  Catalogue(opt.out).add(record, folder.final().filename().string());
+  if (!result.video.empty()) result.video = folder.final() / result.video.filename();
+  for (auto& still : result.stills) still = folder.final() / still.filename();
+  result.folder = folder.final();
   return result;
 }
 
@@ -132,7 +156,7 @@ std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
     try {
       results.push_back(renderOne(*info, options, renderer, assets, progress));
     } catch (const std::exception& e) {
-      results.push_back(DemoResult{info->name, 0, 0, {}, {}, e.what()});
+      results.push_back(DemoResult{info->name, 0, 0, {}, {}, e.what(), {}});
       std::fprintf(stderr, "\nopensim render: %s: %s\n", info->name.c_str(), e.what());
       if (render::interrupted()) break;
     }

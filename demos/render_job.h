@@ -22,6 +22,7 @@ struct RenderOptions {
   std::optional<std::vector<double>> stillTimes;  // default: the demo's own
   bool everyFrame = false;                        // a PNG for every frame
   bool video = true;
+  std::string exportFormat;  // --export: "", csv or ply (demos/export.h)
   std::filesystem::path shaders;  // default: located like the assets
 };
 
@@ -32,6 +33,7 @@ struct DemoResult {
   std::filesystem::path video;
   std::vector<std::filesystem::path> stills;
   std::string error;  // empty on success
+  std::filesystem::path folder;  // the run's folder, with run.json
 };
 
 // The --set assignments that apply to `demo`: those whose key it declares. Throws ParamError

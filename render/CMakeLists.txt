@@ -1,6 +1,7 @@
 # opensim::image — RGBA images, PNG files, image comparison (no GL).
 add_library(opensim_image
   image/image.cpp
+  image/png_text.cpp
   image/compare.cpp
   image/compare_alternates.cpp
   image/compare_filter.cpp

@@ -20,6 +20,7 @@ struct VideoOptions {
                                     // with a warning on stderr
   int queueFrames = 3;              // frames buffered between the caller and the encoder
   int encoderThreads = 0;           // 0 = the encoder's own choice
+  std::string comment;              // the MP4's `comment` metadata (the run's parameters)
 };
 
 // Frame i of a video is at time i / fps: animation time comes from the frame number,

@@ -13,6 +13,7 @@
 #include "demos/demo.h"
 #include "render/image/image.h"
 #include "sim/integrator.h"
+#include "tests/program/program_run.h"
 #include "tests/render/video_decode.h"
 
 namespace fs = std::filesystem;
@@ -20,21 +21,8 @@ namespace od = opensim::demos;
 
 namespace {
 
-struct ProgramRun {
-  int exitCode;
-  std::string output;  // stdout and stderr
-};
-
-ProgramRun run(const std::string& arguments, const std::string& environment = "") {
-  const std::string command = environment + " " OPENSIM_PROGRAM " " + arguments + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  EXPECT_NE(pipe, nullptr) << command;
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (pipe && std::fgets(buffer.data(), int(buffer.size()), pipe)) output += buffer.data();
-  const int status = pipe ? ::pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using opensim::testing::ProgramRun;
+using opensim::testing::run;
 
 fs::path freshFolder(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("opensim_program_test_" + name);
