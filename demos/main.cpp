@@ -13,8 +13,10 @@
 #include "demos/cli_numbers.h"
 #include "demos/compare_command.h"
 #include "demos/demo.h"
+#include "demos/gallery.h"
 #include "demos/progress.h"
 #include "demos/render_job.h"
+#include "demos/runs_command.h"
 #include "render/interrupt.h"
 #include "demos/solver_choice.h"
 #include "opensim/version.h"
@@ -218,7 +220,7 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
   }
   if (!tolerance.empty()) chooseSolvers(demos, options, tolerance);
   const auto results = od::renderDemos(demos, options);
-  od::writeIndexPage(options.out, results);
+  od::writeGallery(options.out);
   if (const int signal = opensim::render::interruptSignal()) {
     std::fprintf(stderr, "opensim: interrupted; the files of earlier renders are kept\n");
     return 128 + signal;
@@ -314,6 +316,8 @@ int main(int argc, char** argv) {
   render->add_flag("--every-frame", options.everyFrame, "Write a PNG of every frame");
   bool noVideo = false;
   render->add_flag("--no-video", noVideo, "Write PNGs only");
+  render->add_option("--export", options.exportFormat, "Write each frame's particles: csv or ply")
+      ->check(CLI::IsMember({"csv", "ply"}));
   render->add_option("--shaders", options.shaders, "Shader folder (default: located)");
   std::string gl = "auto";
   render->add_option("--gl", gl, "GL context: auto (the first that works: see --version), "
@@ -334,6 +338,7 @@ int main(int argc, char** argv) {
 
   od::addCompareCommand(app, [&](int code) { exitCode = code; });
   od::addBenchCommand(app, [&](int code) { exitCode = code; });
+  od::addRunsCommand(app, [&](int code) { exitCode = code; });
 
   // An unknown command is named as such (CLI11 would say "A subcommand is required").
   const auto known = [&](const char* name) {

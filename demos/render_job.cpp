@@ -6,13 +6,17 @@
 #include <set>
 
 #include "base/output_file.h"
+#include "demos/catalogue.h"
+#include "demos/export.h"
 #include "demos/frame_source.h"
 #include "demos/progress.h"
+#include "demos/run_record.h"
 #include "render/context.h"
 #include "render/interrupt.h"
 #include "render/mp4_writer.h"
 #include "render/renderer.h"
 #include "render/image/image.h"
+#include "render/image/png_text.h"
 
 namespace opensim::demos {
 namespace fs = std::filesystem;
@@ -47,36 +51,54 @@ std::vector<std::string> settingsOf(const DemoInfo& info, const RenderOptions& o
 
 DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Renderer& renderer,
                      const Assets& assets, Progress& progress) {
-  DemoResult result{info.name, 0, 0, {}, {}, {}, {}};
+  DemoResult result;
+  result.name = info.name;
   const auto started = Clock::now();
-  auto demo = info.make(settingsOf(info, opt), assets);
-
-  const double seconds = opt.seconds.value_or(info.defaultSeconds);
-  const int frames = frameCount(seconds, opt.fps);
+  const auto settings = settingsOf(info, opt);
+  auto demo = info.make(settings, assets);
+  RunRecord record = describeRun(info, settings, opt);
+  const int frames = record.frames;
   std::set<int> stillFrames;
-  for (double t : opt.stillTimes.value_or(info.stillTimes)) {
-    stillFrames.insert(frameAt(t, opt.fps, frames));
-  }
-  const fs::path dir = opt.out / info.name;
-  fs::create_directories(dir);
+  for (const auto& still : record.stills) stillFrames.insert(still.first);
+  RunFolder folder(opt.out, record.folderName(), info.name);
+  const ExportFormat exportFormat = parseExportFormat(opt.exportFormat);
+  const fs::path dir = folder.working();
+  const std::vector<image::TextChunk> pngText = {{"Comment", record.parameterText()},
+                                                 {"Software", "OpenSIM " + programVersion()}};
 
   std::optional<render::Mp4Writer> video;
   if (opt.video) {
     result.video = dir / (info.name + ".mp4");
-    video.emplace(result.video, opt.width, opt.height, render::VideoOptions{opt.fps});
+    render::VideoOptions videoOptions;
+    videoOptions.fps = opt.fps;
+    videoOptions.comment = record.parameterText();
+    video.emplace(result.video, opt.width, opt.height, videoOptions);
   }
   const Overlays overlays = opt.overlays.value_or(Overlays::parse(info.defaultOverlays));
   DrawContext context{renderer, overlays, assets, opt.width, opt.height};
   FrameSource source(info, std::move(demo), opt.fps);
   progress.start(info.name, frames);
   for (int frame = 0; frame < frames; ++frame) {
-    // Interrupted: the unfinished video is discarded (its temporary removed), so the
-    // previous complete one, if any, stays under the final name.
-    render::throwIfInterrupted();
+    const auto stepStart = Clock::now();
+    try {
+      // Interrupted (between frames or solver sub-steps): the unfinished video is discarded,
+      // what was written goes to <run>-interrupted, and the previous complete run stays.
+      render::throwIfInterrupted();
+      source.advanceTo(frame);
+    } catch (const render::Interrupted&) {
+      video.reset();
+      folder.keepInterrupted();
+      throw;
+    }
+    const auto drawStart = Clock::now();
     image::Image img = source.render(frame, context);  // frame i shows t = i / fps
+    if (exportFormat != ExportFormat::None)
+      exportFrame(exportFormat, dir, info.name, frame, source.demo().particles());
+    record.simulateSeconds += std::chrono::duration<double>(drawStart - stepStart).count();
+    record.drawSeconds += std::chrono::duration<double>(Clock::now() - drawStart).count();
     if (opt.everyFrame || stillFrames.count(frame)) {
       result.stills.push_back(dir / stillName(info.name, frame));
-      image::writePngAtomic(result.stills.back(), img);
+      image::writePngWithText(result.stills.back(), img, pngText);
       if (verbosity() == Verbosity::Verbose)
         std::fprintf(stderr, "opensim: wrote %s\n", result.stills.back().c_str());
     }
@@ -87,6 +109,13 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
   if (video) video->finish();
   progress.finish();
   result.wallSeconds = std::chrono::duration<double>(Clock::now() - started).count();
+  finishRecord(record, source.demo(), dir, result.wallSeconds, video ? video->encodeSeconds() : 0);
+  writeRunRecord(dir, record);
+  folder.commit();
+  Catalogue(opt.out).add(record, folder.final().filename().string());
+  if (!result.video.empty()) result.video = folder.final() / result.video.filename();
+  for (auto& still : result.stills) still = folder.final() / still.filename();
+  result.folder = folder.final();
   return result;
 }
 

@@ -1,6 +1,7 @@
 # opensim::image — RGBA images, PNG files, image comparison (no GL).
 add_library(opensim_image
   image/image.cpp
+  image/png_text.cpp
   image/compare.cpp
   image/compare_alternates.cpp
   image/compare_filter.cpp
@@ -33,6 +34,7 @@ add_library(opensim_render
   camera.cpp
   context.cpp
   context_egl.cpp
+  font.cpp
   interrupt.cpp
   mp4_writer.cpp
   renderer.cpp
