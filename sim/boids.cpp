@@ -19,18 +19,23 @@ void BoidsForce::accumulate(const ParticleSystem& system, const Eigen::Matrix3Xd
   const BoidRules r = rules;
   const double sep2 = r.separation * r.separation;
   constexpr int kParts = 64;  // fixed by the rules, never by the thread count
-  taskPool().run(kParts, [&](int part) {
-    for (Eigen::Index i = n * part / kParts; i < n * (part + 1) / kParts; ++i) {
+  const std::vector<int>& order = grid_.order();
+  sortedVelocities_.resize(3, n);  // in the grid's order, so a query reads in sequence
+  for (Eigen::Index s = 0; s < n; ++s) sortedVelocities_.col(s) = v.col(order[size_t(s)]);
+  taskPool().run(kParts, [&](int part) {  // targets in the grid's order too, for the cache
+    for (Eigen::Index s = n * part / kParts; s < n * (part + 1) / kParts; ++s) {
+      const Eigen::Index i = order[size_t(s)];
       const Eigen::Vector3d xi = x.col(i), vi = v.col(i);
       Eigen::Vector3d push = Eigen::Vector3d::Zero(), meanV = Eigen::Vector3d::Zero(),
                       centre = Eigen::Vector3d::Zero();
       int count = 0;
-      grid_.forEachNear(xi, r.radius, [&](int j, double d2) {
-        if (j == i) return;
+      grid_.forEachSlotNear(xi, r.radius, [&](std::uint32_t slot, double d2) {
+        if (Eigen::Index(slot) == s) return;
+        const Eigen::Vector3d xj = grid_.sortedPosition(slot);
         ++count;
-        meanV += v.col(j);
-        centre += x.col(j);
-        if (d2 < sep2 && d2 > 0) push += (xi - x.col(j)) * (r.separation / d2);
+        meanV += sortedVelocities_.col(slot);
+        centre += xj;
+        if (d2 < sep2 && d2 > 0) push += (xi - xj) * (r.separation / d2);
       });
       Eigen::Vector3d a = r.separate * push;
       if (count > 0) a += r.align * (meanV / count - vi) + r.cohere * (centre / count - xi);

@@ -29,7 +29,10 @@ class BoidsForce : public Force {
   std::string name() const override { return "Boids"; }
 
  private:
-  mutable NeighbourGrid grid_;  // scratch rebuilt at each call: accumulate is not reentrant
+  // Scratch rebuilt at each call (accumulate is not reentrant): the grid, and the velocities
+  // in its order.
+  mutable NeighbourGrid grid_;
+  mutable Eigen::Matrix3Xd sortedVelocities_;
 };
 
 // The flock's order parameter |sum v_i / |v_i|| / n: 1 when every boid flies the same way,

@@ -1,17 +1,22 @@
 // How the simulation scales. Threads: one pairwise Coulomb evaluation of 2,000 charges on 1
 // thread and on every hardware thread (the results are the same bytes, tests/sim/
 // task_pool_test.cpp), wall and process CPU time, and their ratio (target >= 1.8x on 2 idle
-// cores; on a loaded machine the CPU time shows whether the work itself grew).
+// cores; on a loaded machine the CPU time shows whether the work itself grew). Flock: one
+// step of 1k, 10k and 100k boids at the same density (so the same neighbours a boid), and
+// each size's cost per boid against 1k's (1.0 = linear in n).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "sim/boids.h"
 #include "sim/forces.h"
+#include "sim/integrator.h"
 #include "sim/random.h"
 #include "sim/task_pool.h"
 
@@ -51,32 +56,61 @@ BENCHMARK(BM_CoulombThreads)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-// Console output, then each case's time against its family's first (baseline) run.
+void BM_FlockStep(benchmark::State& state) {
+  const int n = int(state.range(0));
+  const double side = std::cbrt(n / 0.5);  // 0.5 boids a unit volume: ~17 in a radius of 2
+  sim::ParticleSystem ps;
+  sim::Random rng(2);
+  for (int i = 0; i < n; ++i) ps.add(rng.inBox({0, 0, 0}, {side, side, side}), rng.onSphere());
+  sim::ForceSet forces;
+  forces.add<sim::BoidsForce>(sim::BoidRules{});
+  sim::Solver solver(sim::Integrator::SymplecticEuler);
+  sim::setThreadCount(sim::defaultThreadCount());
+  for (auto _ : state) {
+    solver.step(ps, forces, 0.02);
+    benchmark::DoNotOptimize(ps.positions().data());
+  }
+}
+BENCHMARK(BM_FlockStep)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The first argument of a case's name (BM_X/2000/...): its particle count.
+double particles(const std::string& name) {
+  return std::stod(name.substr(name.find('/') + 1));
+}
+
+// Console output, then each case against its family's first (baseline) run: wall speed-up,
+// process CPU ratio, and CPU per particle (1.00x = linear in n).
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs)
       if (run.run_type == Run::RT_Iteration && !run.error_occurred)
-        runs_.push_back(
-            {run.benchmark_name(), run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()});
+        runs_.push_back({run.benchmark_name(), run.GetAdjustedRealTime(), run.GetAdjustedCPUTime(),
+                         particles(run.benchmark_name())});
   }
   void printRatios() const {
-    std::printf("\n%-34s %12s %12s %14s %12s\n", "case", "wall", "process CPU", "speed-up",
-                "CPU ratio");
+    std::printf("\n%-50s %12s %12s %9s %9s %14s\n", "case", "wall", "process CPU", "speed-up",
+                "CPU ratio", "CPU/particle");
     std::map<std::string, const Entry*> baseline;
     for (const Entry& e : runs_) {
       const std::string family = e.name.substr(0, e.name.find('/'));
       const Entry* base = baseline.emplace(family, &e).first->second;
-      std::printf("%-34s %9.2f ms %9.2f ms %13.2fx %11.2fx\n", e.name.c_str(), e.wall, e.cpu,
-                  base->wall / e.wall, e.cpu / base->cpu);
+      std::printf("%-50s %9.2f ms %9.2f ms %8.2fx %8.2fx %13.2fx\n", e.name.c_str(), e.wall, e.cpu,
+                  base->wall / e.wall, e.cpu / base->cpu, (e.cpu / e.n) / (base->cpu / base->n));
     }
   }
 
  private:
   struct Entry {
     std::string name;
-    double wall, cpu;
+    double wall, cpu, n;
   };
   std::vector<Entry> runs_;
 };

@@ -34,26 +34,36 @@ Eigen::Matrix3Xd testPoints() {
   return x;
 }
 
+// Both layouts: with the halo and far particles the cells are hashed, the cluster alone dense.
 TEST(NeighbourGrid, SameNeighboursAsBruteForce) {
-  const Eigen::Matrix3Xd x = testPoints();
+  const Eigen::Matrix3Xd spread = testPoints(), packed = spread.leftCols(3000);
   NeighbourGrid grid;
-  for (double cell : {0.5, 1.3}) {
-    grid.build(x, cell);
-    for (double radius : {cell, 0.4 * cell}) {
-      for (int i = 0; i < int(x.cols()); i += 7) {
-        std::vector<int> found;
-        grid.forEachNear(x.col(i), radius, [&](int j, double d2) {
-          EXPECT_DOUBLE_EQ(d2, (x.col(j) - x.col(i)).squaredNorm());
-          found.push_back(j);
-        });
-        std::vector<int> sorted = found;
-        std::sort(sorted.begin(), sorted.end());
-        ASSERT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end())
-            << "a particle visited twice";
-        ASSERT_EQ(sorted, bruteForce(x, x.col(i), radius)) << "particle " << i;
+  for (const Eigen::Matrix3Xd* points : {&spread, &packed})
+    for (double cell : {0.5, 1.3}) {
+      const Eigen::Matrix3Xd& x = *points;
+      grid.build(x, cell);
+      EXPECT_EQ(grid.dense(), points == &packed);
+      for (double radius : {cell, 0.4 * cell}) {
+        for (int i = 0; i < int(x.cols()); i += 7) {
+          std::vector<int> found;
+          grid.forEachNear(x.col(i), radius, [&](int j, double d2) {
+            EXPECT_DOUBLE_EQ(d2, (x.col(j) - x.col(i)).squaredNorm());
+            found.push_back(j);
+          });
+          std::vector<int> sorted = found;
+          std::sort(sorted.begin(), sorted.end());
+          ASSERT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end())
+              << "a particle visited twice";
+          ASSERT_EQ(sorted, bruteForce(x, x.col(i), radius)) << "particle " << i;
+          // And a point off every particle, outside the packed box too.
+          const Eigen::Vector3d p = x.col(i) * 1.37 + Eigen::Vector3d(0.3, -9, 0.1);
+          found.clear();
+          grid.forEachNear(p, radius, [&](int j, double) { found.push_back(j); });
+          std::sort(found.begin(), found.end());
+          ASSERT_EQ(found, bruteForce(x, p, radius)) << "point " << i;
+        }
       }
     }
-  }
 }
 
 TEST(NeighbourGrid, RefusesBadInput) {
