@@ -1,6 +1,7 @@
 # opensim::sim — the simulation core: particles, forces, integrators, collisions, voxel
 # grids, meshes and spring systems. Eigen only: no GL, no files.
 add_library(opensim_sim
+  barnes_hut.cpp
   behaviour.cpp
   boids.cpp
   collision.cpp

@@ -3,7 +3,9 @@
 // task_pool_test.cpp), wall and process CPU time, and their ratio (target >= 1.8x on 2 idle
 // cores; on a loaded machine the CPU time shows whether the work itself grew). Flock: one
 // step of 1k, 10k and 100k boids at the same density (so the same neighbours a boid), and
-// each size's cost per boid against 1k's (1.0 = linear in n).
+// each size's cost per boid against 1k's (1.0 = linear in n). Barnes-Hut: gravitation of
+// 2k and 20k particles at theta 0.5 against the direct sum, with its force error (RMS of
+// |f - f_direct| over RMS |f_direct|).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -14,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "sim/barnes_hut.h"
 #include "sim/boids.h"
 #include "sim/forces.h"
 #include "sim/integrator.h"
@@ -79,12 +82,42 @@ BENCHMARK(BM_FlockStep)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
+// Gravitation on n particles in a clump and halo, direct (theta < 0) or Barnes-Hut.
+void BM_Gravitation(benchmark::State& state) {
+  const int n = int(state.range(0));
+  sim::ParticleSystem ps;
+  sim::Random rng(6);
+  for (int i = 0; i < n; ++i) ps.add((i % 4 ? 5 : 40) * rng.inSphere());
+  const sim::PairwiseGravitation direct(1, 0.05);
+  const sim::BarnesHutForce tree(sim::BarnesHutForce::Law::Gravitation, 1, 0.5, 0.05);
+  const bool useTree = state.range(1) != 0;
+  sim::setThreadCount(sim::defaultThreadCount());
+  Eigen::Matrix3Xd f(3, n);
+  for (auto _ : state) {
+    f.setZero();
+    (useTree ? static_cast<const sim::Force&>(tree) : direct)
+        .accumulate(ps, ps.positions(), ps.velocities(), 0, f);
+    benchmark::DoNotOptimize(f.data());
+  }
+  if (useTree) {
+    Eigen::Matrix3Xd exact = Eigen::Matrix3Xd::Zero(3, n);
+    direct.accumulate(ps, ps.positions(), ps.velocities(), 0, exact);
+    state.counters["error"] = (f - exact).norm() / exact.norm();
+  }
+}
+BENCHMARK(BM_Gravitation)
+    ->ArgsProduct({{2000, 20000}, {0, 1}})
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
 // The first argument of a case's name (BM_X/2000/...): its particle count.
 double particles(const std::string& name) {
   return std::stod(name.substr(name.find('/') + 1));
 }
 
-// Console output, then each case against its family's first (baseline) run: wall speed-up,
+// Console output, then each case against its family's first (baseline) run (same name but
+// the last argument): wall speed-up,
 // process CPU ratio, and CPU per particle (1.00x = linear in n).
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
@@ -100,7 +133,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
                 "CPU ratio", "CPU/particle");
     std::map<std::string, const Entry*> baseline;
     for (const Entry& e : runs_) {
-      const std::string family = e.name.substr(0, e.name.find('/'));
+      // The family: the name without its last argument (threads, n, direct/tree).
+      const std::string args = e.name.substr(0, e.name.find("/process_time"));
+      const std::string family = args.substr(0, args.rfind('/'));
       const Entry* base = baseline.emplace(family, &e).first->second;
       std::printf("%-50s %9.2f ms %9.2f ms %8.2fx %8.2fx %13.2fx\n", e.name.c_str(), e.wall, e.cpu,
                   base->wall / e.wall, e.cpu / base->cpu, (e.cpu / e.n) / (base->cpu / base->n));

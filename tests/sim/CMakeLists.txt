@@ -1,5 +1,6 @@
 # opensim_sim_tests: the simulation core (sim/) and mesh loading (io/).
 add_executable(opensim_sim_tests
+  barnes_hut_test.cpp
   boids_test.cpp
   collision_test.cpp
   curl_noise_test.cpp
