@@ -34,9 +34,9 @@ void printTable(const QueryResult& r) {
 }
 
 void printJson(const QueryResult& r) {
-  nlohmann::json rows = nlohmann::json::array();
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (const auto& row : r.rows) {
-    nlohmann::json o = nlohmann::json::object();
+    nlohmann::ordered_json o = nlohmann::ordered_json::object();
     for (size_t c = 0; c < r.columns.size(); ++c) o[r.columns[c]] = row[c];
     rows.push_back(o);
   }

@@ -8,6 +8,7 @@ target_link_libraries(opensim_teaching_tests PRIVATE opensim::demos ZLIB::ZLIB P
                       PkgConfig::TEACHING_TEST_FFMPEG GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_teaching_tests PRIVATE
   OPENSIM_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
+  OPENSIM_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets"
   OPENSIM_PROGRAM="$<TARGET_FILE:opensim>")
 add_dependencies(opensim_teaching_tests opensim)
 gtest_discover_tests(opensim_teaching_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

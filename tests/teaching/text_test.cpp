@@ -82,3 +82,43 @@ TEST(TitleText, WidthFollowsTheGlyphs) {
 
 }  // namespace
 }  // namespace opensim
+
+namespace opensim {
+namespace {
+
+// Pixels in the bottom-left legend corner close to `colour` (the overlay's own colour).
+int legendPixels(const demos::Overlays& overlays, const render::Color& colour) {
+  const int w = 960, h = 540;
+  render::OffscreenContext context({w, h, 4});
+  render::Renderer renderer(context, OPENSIM_SHADER_DIR);
+  const demos::Assets assets = demos::Assets(OPENSIM_SOURCE_ASSETS);
+  const demos::DemoInfo& info = demos::findDemo("rope");
+  auto demo = info.make({}, assets);
+  const demos::Overlays none;  // the scene without overlays: only the legend differs
+  demos::DrawContext dc{renderer, none, assets, w, h};
+  demo->draw(dc);
+  demos::drawTitle(renderer, info, *demo, h, overlays);
+  const image::Image img = renderer.finishFrame();
+  int near = 0;
+  for (int y = h * 3 / 4; y < h; ++y) {
+    for (int x = 0; x < w / 4; ++x) {
+      const std::uint8_t* p = img.pixel(x, y);
+      const float dr = float(p[0]) / 255 - colour.x(), dg = float(p[1]) / 255 - colour.y(),
+                  db = float(p[2]) / 255 - colour.z();
+      near += dr * dr + dg * dg + db * db < 0.05f;
+    }
+  }
+  return near;
+}
+
+TEST(Legend, NamesTheOverlaysThatAreOnInTheirColours) {
+  demos::Overlays on;
+  on.velocities = on.springs = true;
+  EXPECT_GT(legendPixels(on, render::palette::velocity), 20);
+  EXPECT_GT(legendPixels(on, render::palette::spring), 20);
+  EXPECT_EQ(legendPixels(on, render::palette::force), 0) << "forces are off: no red entry";
+  EXPECT_EQ(legendPixels(demos::Overlays{}, render::palette::velocity), 0);
+}
+
+}  // namespace
+}  // namespace opensim
