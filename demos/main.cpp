@@ -11,6 +11,7 @@
 #include "demos/compare_command.h"
 #include "demos/demo.h"
 #include "demos/gallery.h"
+#include "demos/plots.h"
 #include "demos/render_job.h"
 #include "demos/runs_command.h"
 #include "demos/solver_choice.h"
@@ -159,6 +160,7 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
     }
   }
   od::checkSettings(demos, options.settings);  // bad input fails before anything is written
+  od::PlotRecorder{options.plots};               // throws naming an unknown plot
   if (!tolerance.empty()) chooseSolvers(demos, options, tolerance);
   const auto results = od::renderDemos(demos, options);
   od::writeGallery(options.out);
@@ -220,6 +222,7 @@ int main(int argc, char** argv) {
   render->add_flag("--no-video", noVideo, "Write PNGs only");
   render->add_option("--export", options.exportFormat, "Write each frame's particles: csv or ply")
       ->check(CLI::IsMember({"csv", "ply"}));
+  render->add_option("--plot", options.plots, "Per-frame series to CSV and the catalogue: energy");
   render->add_option("--shaders", options.shaders, "Shader folder (default: located)");
   std::vector<std::string> tolerance;  // checked by parseTolerance: a bad value is named
   render->add_option("--tolerance", tolerance,

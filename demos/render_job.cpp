@@ -10,6 +10,7 @@
 #include "demos/catalogue.h"
 #include "demos/export.h"
 #include "demos/frame_source.h"
+#include "demos/plots.h"
 #include "demos/progress.h"
 #include "demos/run_record.h"
 #include "render/context.h"
@@ -44,6 +45,7 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
   for (const auto& still : record.stills) stillFrames.insert(still.first);
   RunFolder folder(opt.out, record.folderName(), info.name);
   const ExportFormat exportFormat = parseExportFormat(opt.exportFormat);
+  PlotRecorder plots(opt.plots);
   const fs::path dir = folder.working();
   const std::vector<image::TextChunk> pngText = {{"Comment", record.parameterText()},
                                                  {"Software", "OpenSIM " + programVersion()}};
@@ -73,6 +75,7 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
     image::Image img = source.render(frame, context);  // frame i shows t = i / fps
     if (exportFormat != ExportFormat::None)
       exportFrame(exportFormat, dir, info.name, frame, source.demo().particles());
+    if (!plots.empty()) plots.record(source.demo());
     record.simulateSeconds += std::chrono::duration<double>(drawStart - stepStart).count();
     record.drawSeconds += std::chrono::duration<double>(Clock::now() - drawStart).count();
     if (opt.everyFrame || stillFrames.count(frame)) {
@@ -84,12 +87,15 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
     progress.update(result.frames);
   }
   if (video) video->finish();
+  if (!plots.empty()) plots.writeCsv(dir, info.name);
   progress.finish();
   result.wallSeconds = std::chrono::duration<double>(Clock::now() - started).count();
   finishRecord(record, source.demo(), dir, result.wallSeconds, video ? video->encodeSeconds() : 0);
   writeRunRecord(dir, record);
   folder.commit();
-  Catalogue(opt.out).add(record, folder.final().filename().string());
+  Catalogue catalogue(opt.out);
+  const auto runId = catalogue.add(record, folder.final().filename().string());
+  for (const auto& series : plots.series()) catalogue.addSeries(runId, series.name, series.values);
   if (!result.video.empty()) result.video = folder.final() / result.video.filename();
   for (auto& still : result.stills) still = folder.final() / still.filename();
   result.folder = folder.final();

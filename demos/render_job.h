@@ -23,6 +23,7 @@ struct RenderOptions {
   bool everyFrame = false;                        // a PNG for every frame
   bool video = true;
   std::string exportFormat;  // --export: "", csv or ply (demos/export.h)
+  std::string plots;         // --plot: e.g. "energy" (demos/plots.h)
   std::filesystem::path shaders;  // default: located like the assets
 };
 
