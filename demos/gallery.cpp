@@ -2,6 +2,8 @@
 
 #include <cmark-gfm/cmark-gfm-extension_api.h>  // includes cmark-gfm.h
 
+#include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -216,7 +218,9 @@ std::string runHtml(const RunRecord& r, const std::string& folder, const fs::pat
   size_t exported = 0;
   for (const auto& o : r.outputs) {
     const auto ext = fs::path(o.name).extension();
-    if (ext == ".csv" || ext == ".ply") ++exported;
+    const std::string stem = fs::path(o.name).stem().string();
+    const bool perFrame = stem.size() > 5 && std::all_of(stem.end() - 5, stem.end(), ::isdigit);
+    if ((ext == ".csv" || ext == ".ply") && perFrame) ++exported;  // --export, one a frame
     else if (ext != ".png" && ext != ".mp4")
       h += "<a href=\"" + escape(folder + "/" + o.name) + "\">" + escape(o.name) + "</a> ";
   }
