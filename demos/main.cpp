@@ -15,6 +15,7 @@
 #include "demos/demo.h"
 #include "demos/gallery.h"
 #include "demos/progress.h"
+#include "demos/plots.h"
 #include "demos/render_job.h"
 #include "demos/runs_command.h"
 #include "render/interrupt.h"
@@ -218,6 +219,7 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
                                "'s video (" + od::shortNumber(length) + " s)");
     }
   }
+  od::PlotRecorder{options.plots};               // throws naming an unknown plot
   if (!tolerance.empty()) chooseSolvers(demos, options, tolerance);
   const auto results = od::renderDemos(demos, options);
   od::writeGallery(options.out);
@@ -318,6 +320,7 @@ int main(int argc, char** argv) {
   render->add_flag("--no-video", noVideo, "Write PNGs only");
   render->add_option("--export", options.exportFormat, "Write each frame's particles: csv or ply")
       ->check(CLI::IsMember({"csv", "ply"}));
+  render->add_option("--plot", options.plots, "Per-frame series to CSV and the catalogue: energy");
   render->add_option("--shaders", options.shaders, "Shader folder (default: located)");
   std::string gl = "auto";
   render->add_option("--gl", gl, "GL context: auto (the first that works: see --version), "
