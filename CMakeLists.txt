@@ -33,6 +33,7 @@ add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(demos)
 add_subdirectory(tools)
+add_subdirectory(python)  # the opensim Python module (OPENSIM_PYTHON)
 
 if(OPENSIM_BUILD_TESTS)
   enable_testing()

@@ -13,6 +13,8 @@ packages=(
   libboost-dev                                    # odeint, the integrator peer
   openimageio-tools                               # idiff, the image-compare peer
   gnuplot-nox                                     # work-precision plots
+  pybind11-dev python3-dev python3-numpy          # the Python module (python/)
+  python3-pytest jupyter-nbconvert python3-ipykernel python3-matplotlib  # its tests, notebooks
 )
 missing=()
 for p in "${packages[@]}"; do
