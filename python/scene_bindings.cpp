@@ -115,6 +115,9 @@ Simulation built in Python. Frame i shows t = i / fps.)")
       .def_property_readonly("potential_energy",
                              [](const Scene& s) { return s.simulation().potentialEnergy(); },
                              "Sum over the forces that have a potential (gravity, springs, ...)")
+      .def_property_readonly("potential_energies",
+                             [](const Scene& s) { return potentialEnergies(s.simulation()); },
+                             "Each force's potential energy by name; None where it has none")
       .def_property_readonly("energy",
                              [](const Scene& s) {
                                return s.simulation().kineticEnergy() + s.simulation().potentialEnergy();

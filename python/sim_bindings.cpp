@@ -218,6 +218,8 @@ void bindSimulation(py::module_& m) {
                              "Sum over the forces that have a potential")
       .def_property_readonly("energy",
                              [](const Simulation& s) { return s.kineticEnergy() + s.potentialEnergy(); })
+      .def_property_readonly("potential_energies", &potentialEnergies,
+                             "Each force's potential energy by name; None where it has none")
       .def_property_readonly("state_hash", &Simulation::stateHash)
       .def_property_readonly("last_collisions", &Simulation::lastCollisions)
       .def_property_readonly("force_evaluations",
@@ -225,6 +227,19 @@ void bindSimulation(py::module_& m) {
 }
 
 }  // namespace
+
+py::dict potentialEnergies(const Simulation& simulation) {
+  py::dict out;
+  const auto& forces = simulation.forces();
+  const auto& ps = simulation.particles();
+  for (int i = 0; i < forces.size(); ++i) {
+    std::string key = forces[i].name();
+    for (int n = 2; out.contains(key); ++n) key = forces[i].name() + " " + std::to_string(n);
+    const auto energy = forces[i].potentialEnergy(ps, ps.positions());
+    out[py::str(key)] = energy ? py::object(py::float_(*energy)) : py::object(py::none());
+  }
+  return out;
+}
 
 void bindSim(py::module_& m) {
   m.def("integrators", [] {

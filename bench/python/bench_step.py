@@ -41,7 +41,7 @@ def main():
                         default=here.parents[2] / "build/release/bench/python/opensim_step_bench")
     parser.add_argument("--demo", default="cloth")
     parser.add_argument("--frames", type=int, default=1000)
-    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--repeats", type=int, default=9)
     args = parser.parse_args()
 
     runs = {"C++ (demo->step per frame)": [], "Python scene.step() per frame": [],

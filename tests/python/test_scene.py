@@ -83,6 +83,8 @@ def test_energies_at_rest_are_the_weights_potential():
     s = opensim.Scene("rope")
     assert s.kinetic_energy == 0.0
     assert s.potential_energy == pytest.approx(20 * 9 * 100, rel=1e-15)
+    assert s.potential_energies == {"SpringForce": 0.0, "ConstantAcceleration": 18000.0}
+    assert opensim.Scene("rope", drag=1).potential_energies["Viscosity"] is None
     s.step(15)
     assert s.kinetic_energy > 0
     assert s.energy == pytest.approx(s.kinetic_energy + s.potential_energy)
