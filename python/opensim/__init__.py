@@ -13,19 +13,28 @@ import os as _os
 from pathlib import Path as _Path
 
 
-def _use_installed_data():
-    # Installed under <prefix>/lib/pythonX.Y/site-packages/opensim: the shaders and assets are
-    # in <prefix>/share/opensim unless the environment names other folders.
-    parents = _Path(__file__).resolve().parents
-    if len(parents) < 5:
-        return
-    share = parents[4] / "share" / "opensim"
-    for variable, folder in (("OPENSIM_SHADERS", "shaders"), ("OPENSIM_ASSETS", "assets")):
-        if not _os.environ.get(variable) and (share / folder).is_dir():
-            _os.environ[variable] = str(share / folder)
+def _locate_data():
+    # The program looks for its data folders upwards from its executable; for the module the
+    # executable is python3, so the same search starts from this package instead: installed,
+    # <prefix>/share/opensim/<name>; in a build tree, the source tree beside it or named in
+    # opensim-source-dir.txt. The environment, when set, wins (as in the program).
+    here = _Path(__file__).resolve().parent
+    for variable, name, probe in (("OPENSIM_ASSETS", "assets", "meshes"),
+                                  ("OPENSIM_SHADERS", "shaders", "mesh.vert")):
+        if _os.environ.get(variable):
+            continue
+        for folder in here.parents:
+            candidates = [folder / "share" / "opensim" / name, folder / name]
+            marker = folder / "opensim-source-dir.txt"
+            if marker.is_file():
+                candidates.append(_Path(marker.read_text().splitlines()[0]) / name)
+            found = next((c for c in candidates if (c / probe).exists()), None)
+            if found:
+                _os.environ[variable] = str(found)
+                break
 
 
-_use_installed_data()
+_locate_data()
 
 from ._opensim import (  # noqa: E402
     BehaviourForce, BehaviourFunction, CompareError, CompareResult, ConstantAcceleration,

@@ -1,10 +1,10 @@
 """Stills, videos, image comparison and inline display."""
-import signal
 
 import numpy as np
 import pytest
 
 import opensim
+from interrupts import interrupt_at
 
 
 def test_a_still_is_the_golden_the_program_writes(source_dir):
@@ -64,15 +64,9 @@ def test_render_writes_an_mp4_that_shows_inline(tmp_path):
 
 
 def test_ctrl_c_stops_a_long_render_and_keeps_the_frames_done(tmp_path):
-    old = signal.signal(signal.SIGALRM, signal.default_int_handler)
-    try:
-        s = opensim.Scene("charges")
-        signal.setitimer(signal.ITIMER_REAL, 1.0)
-        with pytest.raises(KeyboardInterrupt):
-            s.render(tmp_path / "long.mp4", seconds=3600, width=160, height=90)
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
+    s = opensim.Scene("charges")
+    with interrupt_at(s, 3), pytest.raises(KeyboardInterrupt):
+        s.render(tmp_path / "long.mp4", seconds=3600, width=160, height=90)
     assert 0 < s.frame < 3600 * 30
     assert (tmp_path / "long.mp4").stat().st_size > 0  # finished, playable
     assert not list(tmp_path.glob("*.partial"))

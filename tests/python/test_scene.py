@@ -1,11 +1,11 @@
 """Builtin demos from Python: parameters, stepping, views, energies, the error measure."""
 import gc
-import signal
 
 import numpy as np
 import pytest
 
 import opensim
+from interrupts import interrupt_at
 
 
 def test_rope_steps_to_one_second_at_30_fps():
@@ -111,15 +111,9 @@ def test_an_error_measure_without_reference():
 
 
 def test_ctrl_c_stops_a_long_step_and_the_scene_stays_usable():
-    old = signal.signal(signal.SIGALRM, signal.default_int_handler)  # raises KeyboardInterrupt
-    try:
-        s = opensim.Scene("cloth")
-        signal.setitimer(signal.ITIMER_REAL, 0.3)
-        with pytest.raises(KeyboardInterrupt):
-            s.step(1_000_000)
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
+    s = opensim.Scene("cloth")
+    with interrupt_at(s, 5), pytest.raises(KeyboardInterrupt):
+        s.step(1_000_000)
     stopped = s.frame
     assert 0 < stopped < 1_000_000
     s.step()
