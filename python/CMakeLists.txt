@@ -13,11 +13,39 @@ option(OPENSIM_PYTHON "Build the Python module opensim (needs pybind11)" ${pybin
 if(NOT OPENSIM_PYTHON)
   return()
 endif()
+if(NOT TARGET opensim_demos)
+  message(STATUS "opensim Python module: skipped (it needs the demos layer)")
+  return()
+endif()
 find_package(pybind11 CONFIG REQUIRED)
 
-# A shared module links the static layers, so they are compiled position-independent.
-set_target_properties(opensim_sim opensim_io opensim_image opensim_render opensim_analysis
-                      opensim_demos PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# A shared module links the static layers, so they (every project library it links,
+# directly or not) are compiled position-independent.
+function(opensim_position_independent target)
+  get_target_property(real ${target} ALIASED_TARGET)
+  if(real)
+    set(target ${real})
+  endif()
+  get_target_property(imported ${target} IMPORTED)
+  get_property(done GLOBAL PROPERTY opensim_pic_done)
+  if(imported OR target IN_LIST done)
+    return()
+  endif()
+  set_property(GLOBAL APPEND PROPERTY opensim_pic_done ${target})
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "STATIC_LIBRARY" OR type STREQUAL "OBJECT_LIBRARY")
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+  foreach(property LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+    get_target_property(libraries ${target} ${property})
+    foreach(library IN LISTS libraries)
+      if(TARGET ${library})
+        opensim_position_independent(${library})
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+opensim_position_independent(opensim_demos)
 
 pybind11_add_module(opensim_python MODULE NO_EXTRAS
   module.cpp
