@@ -60,6 +60,9 @@ set_target_properties(opensim_python PROPERTIES
   OUTPUT_NAME _opensim
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/opensim)
 target_link_libraries(opensim_python PRIVATE opensim::demos opensim_warnings)
+# Calls inside the module bind to its own functions (no PLT indirection, as in the program),
+# and its C++ symbols cannot clash with another extension's.
+target_link_options(opensim_python PRIVATE -Wl,-Bsymbolic)
 
 # The pure-Python half of the package beside the extension, so that
 # PYTHONPATH=<build>/python imports the same package the install puts in site-packages.
