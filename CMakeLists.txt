@@ -51,6 +51,7 @@ if(NOT OPENSIM_SIM_ONLY)
   add_subdirectory(render)
   add_subdirectory(demos)
   add_subdirectory(tools)
+  add_subdirectory(python)  # the opensim Python module (OPENSIM_PYTHON)
 endif()
 opensim_install_package()
 

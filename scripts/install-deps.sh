@@ -20,6 +20,8 @@ packages=(
   openimageio-tools                               # idiff, the image-compare peer
   gnuplot-nox                                     # work-precision plots
   clang clang-format libmuparser-dev libtomlplusplus-dev  # fuzz/ (libFuzzer), check-format.sh
+  pybind11-dev python3-dev python3-numpy          # the Python module (python/)
+  python3-pytest jupyter-nbconvert python3-ipykernel python3-matplotlib  # its tests, notebooks
 )
 missing=()
 for p in "${packages[@]}"; do
