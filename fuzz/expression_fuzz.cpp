@@ -6,21 +6,28 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "fuzz/fuzz_input.h"
 
 namespace {
 
 void compileAndEvaluate(const std::string& formula) {
-  double t = 0.5, x = 1, y = -2, z = 3, vx = 0, vy = 1e-3, vz = -1e300;
-  mu::Parser parser;
-  parser.DefineVar("t", &t);
-  parser.DefineVar("x", &x);
-  parser.DefineVar("y", &y);
-  parser.DefineVar("z", &z);
-  parser.DefineVar("vx", &vx);
-  parser.DefineVar("vy", &vy);
-  parser.DefineVar("vz", &vz);
+  static double t, x, y, z, vx, vy, vz;
+  static mu::Parser parser = [] {  // one parser, as a scene compiles its formulas with one
+    mu::Parser p;
+    for (auto [name, variable] : {std::pair{"t", &t},
+                                  {"x", &x},
+                                  {"y", &y},
+                                  {"z", &z},
+                                  {"vx", &vx},
+                                  {"vy", &vy},
+                                  {"vz", &vz}}) {
+      p.DefineVar(name, variable);
+    }
+    return p;
+  }();
+  t = 0.5, x = 1, y = -2, z = 3, vx = 0, vy = 1e-3, vz = -1e300;
   parser.SetExpr(formula);
   (void)parser.Eval();
   t = 2;  // a second evaluation runs the compiled bytecode

@@ -2,6 +2,12 @@
 // built on), then every value read the way a scene loader reads it. Allowed outcomes: a
 // table, or toml::parse_error with a source position inside the input.
 // To fuzz the project's loader once scene/ is on main, replace loadScene() below with it.
+
+// toml++'s asserts off, as in the shipped shared library (built with NDEBUG): in 3.3.0 one
+// (parser.inl:3037) fires before the check that raises parse_error, for a control character
+// after '[' (corpus/toml_scene/assert_control_char_in_table_header).
+#define TOML_ASSERT(expr) static_cast<void>(0)
+
 #include <toml++/toml.h>
 
 #include <cstdint>
@@ -30,11 +36,11 @@ void readEverything(const toml::node& node) {
 }
 
 void loadScene(std::string_view text) {
-  const toml::table table = toml::parse(text, "scene.toml");
+  const toml::table table = toml::parse(text, std::string_view{"scene.toml"});
   readEverything(table);
   std::ostringstream out;
   out << table;  // writing it back, as a scene dump would
-  const toml::table again = toml::parse(out.str(), "scene.toml (written back)");
+  const toml::table again = toml::parse(out.str(), std::string_view{"scene.toml (written back)"});
   (void)again;
 }
 

@@ -57,8 +57,8 @@ INSTANTIATE_TEST_SUITE_P(FuzzTargets, CorpusReplay,
                                          FuzzTarget{"mesh", fuzzMesh, nullptr},
                                          FuzzTarget{"toml_scene", fuzzTomlScene, nullptr},
                                          FuzzTarget{"expression", fuzzExpression, nullptr}),
-                         [](const testing::TestParamInfo<FuzzTarget>& info) {
-                           return std::string(info.param.name);
+                         [](const testing::TestParamInfo<FuzzTarget>& test) {
+                           return std::string(test.param.name);
                          });
 
 }  // namespace
