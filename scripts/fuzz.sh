@@ -30,16 +30,16 @@ limit=(-runs="$runs")
 failed=0
 summary=()
 for t in "${targets[@]}"; do
-  exe=build/fuzz/fuzz/fuzz_$t work=build/fuzz/corpus/$t crashes=build/fuzz/crashes/$t
+  exe=$PWD/build/fuzz/fuzz/fuzz_$t work=$PWD/build/fuzz/corpus/$t crashes=$PWD/build/fuzz/crashes/$t
   [ -x "$exe" ] || { echo "fuzz: no target $t" >&2; exit 2; }
   mkdir -p "$work" "$crashes"
   log=build/fuzz/$t.log
   start=$(date +%s)
-  # -timeout: one input taking this long is a hang (a bug). The committed corpus comes after
+  # Absolute paths: the compare target works in its own scratch folder. -timeout: one input taking this long is a hang (a bug). The committed corpus comes after
   # the working one, so new inputs land in build/.
   status=0
   "$exe" "${limit[@]}" -timeout=25 -rss_limit_mb=2048 -print_final_stats=1 \
-    -artifact_prefix="$crashes/" "$work" "fuzz/corpus/$t" >"$log" 2>&1 || status=$?
+    -artifact_prefix="$crashes/" "$work" "$PWD/fuzz/corpus/$t" >"$log" 2>&1 || status=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   elapsed=$(($(date +%s) - start))
   crashed=$(sed -n 's/.*Test unit written to //p' "$log" | tail -1)
