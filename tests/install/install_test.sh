@@ -42,6 +42,7 @@ find-package)
     -DOPENSIM_COMPONENTS="sim;io;image;render;analysis;demos"
   cmake --build "$work/find-package"
   "$work/find-package/consumer"
+  "$work/find-package/consumer_render"
   ;;
 sim-without-gl)
   # COMPONENTS sim of the full install needs Eigen only ...

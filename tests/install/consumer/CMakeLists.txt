@@ -20,3 +20,7 @@ endif()
 
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE OpenSIM::sim)
+if(TARGET OpenSIM::render)
+  add_executable(consumer_render render_main.cpp)
+  target_link_libraries(consumer_render PRIVATE OpenSIM::render)
+endif()
