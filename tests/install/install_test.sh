@@ -18,9 +18,9 @@ hidden=(-DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_DISABLE_FIND_PACKAGE_C
         -DCMAKE_DISABLE_FIND_PACKAGE_OpenGL=ON -DCMAKE_DISABLE_FIND_PACKAGE_Boost=ON)
 hide() { mkdir -p "$empty"; (export PKG_CONFIG_LIBDIR="$empty" PKG_CONFIG_PATH=; "$@"); }
 
-configure() {  # configure DIR ARGS...: a fresh build folder, Ninja, the same compiler
-  local dir=$1; shift
-  rm -rf "$dir"
+configure() {  # configure DIR ARGS...: a fresh configure (objects of a past run are reused
+  local dir=$1; shift  # when their commands are unchanged), Ninja, the same compiler
+  rm -rf "$dir/CMakeCache.txt" "$dir/CMakeFiles/CMakeConfigureLog.yaml"
   cmake -G Ninja -B "$dir" -DCMAKE_BUILD_TYPE=Release ${CXX:+-DCMAKE_CXX_COMPILER=$CXX} \
     ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER} "$@"
 }

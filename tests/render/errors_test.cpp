@@ -1,6 +1,7 @@
 // Each failure names the thing at fault.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -57,11 +58,15 @@ TEST_F(ErrorsTest, TooManySamplesIsRefused) {
   expectRenderError([] { OffscreenContext({16, 16, 1024}); }, {"1024", "GL_MAX_SAMPLES"});
 }
 
-TEST_F(ErrorsTest, ContextOsmesaCannotMake) {
+TEST_F(ErrorsTest, ContextNoBackendCanMakeItSaysEachOnesReason) {
   ContextOptions impossible;
   impossible.glMajor = 9;
   impossible.glMinor = 9;
-  expectRenderError([&] { OffscreenContext{impossible}; }, {"OSMesa", "9.9"});
+  expectRenderError([&] { OffscreenContext{impossible}; }, {"EGL could not create", "9.9"});
+  const auto& built = glBackends();
+  if (std::find(built.begin(), built.end(), GlBackend::OSMesa) != built.end()) {
+    expectRenderError([&] { OffscreenContext{impossible}; }, {"OSMesa could not create"});
+  }
 }
 
 TEST_F(ErrorsTest, MissingShaderFolderAndFile) {
