@@ -16,6 +16,7 @@ opensim_install_test(install FIXTURES_SETUP opensim_prefix)
 foreach(step find-package sim-without-gl pkg-config program-elsewhere)
   opensim_install_test(${step} FIXTURES_REQUIRED opensim_prefix)
 endforeach()
-# These two compile sim/ in a folder of their own: the first run takes minutes.
+# These compile layers in a folder of their own: the first run takes minutes.
 opensim_install_test(add-subdirectory TIMEOUT 1800)
 opensim_install_test(sim-only TIMEOUT 1800)
+opensim_install_test(no-osmesa TIMEOUT 1800)

@@ -2,7 +2,7 @@
 # The install tree as its users meet it; one step per ctest test (tests/install/CMakeLists.txt).
 #   install_test.sh STEP SOURCE_DIR BUILD_DIR WORK_DIR
 # Steps: install, find-package, sim-without-gl, pkg-config, program-elsewhere,
-#        add-subdirectory, sim-only.
+#        add-subdirectory, sim-only, no-osmesa.
 set -euo pipefail
 step=$1 src=$2 build=$3 work=$4
 prefix=$work/prefix
@@ -96,6 +96,24 @@ sim-only)
     -DCMAKE_PREFIX_PATH="$work/sim-only-prefix" "${hidden[@]}"
   cmake --build "$work/sim-only-consumer"
   "$work/sim-only-consumer/consumer"
+  ;;
+no-osmesa)
+  # -DOPENSIM_OSMESA=OFF (as where Mesa >= 25.1 has none): the render layer builds, installs
+  # and runs through EGL alone, without linking libOSMesa.
+  configure "$work/no-osmesa-build" -S "$src" -DOPENSIM_OSMESA=OFF -DOPENSIM_BUILD_TESTS=OFF \
+    -DOPENSIM_BUILD_BENCHMARKS=OFF
+  cmake --build "$work/no-osmesa-build" --target opensim_sim opensim_render
+  rm -rf "$work/no-osmesa-prefix"
+  for component in sim image render; do
+    cmake --install "$work/no-osmesa-build" --prefix "$work/no-osmesa-prefix" --component $component
+  done
+  configure "$work/no-osmesa-consumer" -S "$consumer" -DCMAKE_PREFIX_PATH="$work/no-osmesa-prefix" \
+    -DOPENSIM_COMPONENTS="sim;render"
+  cmake --build "$work/no-osmesa-consumer"
+  out=$("$work/no-osmesa-consumer/consumer_render")
+  echo "$out"
+  [[ $out == *"egl: "* && $out != *osmesa* ]] || fail "expected the EGL backend alone"
+  if ldd "$work/no-osmesa-consumer/consumer_render" | grep -q OSMesa; then fail "links libOSMesa"; fi
   ;;
 *) fail "unknown step $step" ;;
 esac
