@@ -25,12 +25,14 @@ class EglPlatform final : public GlPlatform {
     const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!clientExtensions ||
         std::string(clientExtensions).find("EGL_MESA_platform_surfaceless") == std::string::npos) {
-      throw RenderError("EGL: the surfaceless platform (EGL_MESA_platform_surfaceless) is not "
-                        "offered; is Mesa's libEGL (libegl-mesa0) installed?");
+      throw RenderError(
+          "EGL: the surfaceless platform (EGL_MESA_platform_surfaceless) is not "
+          "offered; is Mesa's libEGL (libegl-mesa0) installed?");
     }
     auto getDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
         eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (getDisplay) display_ = getDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (getDisplay)
+      display_ = getDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major = 0, minor = 0;
     if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor)) {
       throw RenderError("EGL could not open the surfaceless display (" + eglErrorText() + ")");
@@ -38,16 +40,18 @@ class EglPlatform final : public GlPlatform {
     if (!eglBindAPI(EGL_OPENGL_API)) {
       throw RenderError("EGL does not offer desktop OpenGL (" + eglErrorText() + ")");
     }
-    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,       glMajor,
-                              EGL_CONTEXT_MINOR_VERSION,       glMinor,
-                              EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                              glMajor,
+                              EGL_CONTEXT_MINOR_VERSION,
+                              glMinor,
+                              EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                              EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                               EGL_NONE};
     // No config: EGL_KHR_no_config_context, as there is no surface to match.
     context_ = eglCreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
     if (context_ == EGL_NO_CONTEXT) {
-      throw RenderError("EGL could not create an OpenGL " + version +
-                        " core-profile context (" + eglErrorText() +
-                        "; is the version supported?)");
+      throw RenderError("EGL could not create an OpenGL " + version + " core-profile context (" +
+                        eglErrorText() + "; is the version supported?)");
     }
   }
 

@@ -17,10 +17,16 @@ namespace {
 class OsmesaPlatform final : public GlPlatform {
  public:
   OsmesaPlatform(int glMajor, int glMinor) {
-    const int attribs[] = {OSMESA_FORMAT,  OSMESA_RGBA,         OSMESA_DEPTH_BITS,
-                           0,              OSMESA_PROFILE,      OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION,        glMajor,
-                           OSMESA_CONTEXT_MINOR_VERSION,        glMinor,
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           glMajor,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           glMinor,
                            0};
     context_ = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!context_) {
