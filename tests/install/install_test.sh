@@ -2,7 +2,7 @@
 # The install tree as its users meet it; one step per ctest test (tests/install/CMakeLists.txt).
 #   install_test.sh STEP SOURCE_DIR BUILD_DIR WORK_DIR
 # Steps: install, find-package, sim-without-gl, pkg-config, program-elsewhere,
-#        add-subdirectory, sim-only.
+#        add-subdirectory, sim-only, no-osmesa.
 set -euo pipefail
 step=$1 src=$2 build=$3 work=$4
 prefix=$work/prefix
@@ -18,9 +18,9 @@ hidden=(-DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON -DCMAKE_DISABLE_FIND_PACKAGE_C
         -DCMAKE_DISABLE_FIND_PACKAGE_OpenGL=ON -DCMAKE_DISABLE_FIND_PACKAGE_Boost=ON)
 hide() { mkdir -p "$empty"; (export PKG_CONFIG_LIBDIR="$empty" PKG_CONFIG_PATH=; "$@"); }
 
-configure() {  # configure DIR ARGS...: a fresh build folder, Ninja, the same compiler
-  local dir=$1; shift
-  rm -rf "$dir"
+configure() {  # configure DIR ARGS...: a fresh configure (objects of a past run are reused
+  local dir=$1; shift  # when their commands are unchanged), Ninja, the same compiler
+  rm -rf "$dir/CMakeCache.txt" "$dir/CMakeFiles/CMakeConfigureLog.yaml"
   cmake -G Ninja -B "$dir" -DCMAKE_BUILD_TYPE=Release ${CXX:+-DCMAKE_CXX_COMPILER=$CXX} \
     ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER} "$@"
 }
@@ -42,6 +42,7 @@ find-package)
     -DOPENSIM_COMPONENTS="sim;io;image;render;analysis;demos"
   cmake --build "$work/find-package"
   "$work/find-package/consumer"
+  "$work/find-package/consumer_render"
   ;;
 sim-without-gl)
   # COMPONENTS sim of the full install needs Eigen only ...
@@ -95,6 +96,24 @@ sim-only)
     -DCMAKE_PREFIX_PATH="$work/sim-only-prefix" "${hidden[@]}"
   cmake --build "$work/sim-only-consumer"
   "$work/sim-only-consumer/consumer"
+  ;;
+no-osmesa)
+  # -DOPENSIM_OSMESA=OFF (as where Mesa >= 25.1 has none): the render layer builds, installs
+  # and runs through EGL alone, without linking libOSMesa.
+  configure "$work/no-osmesa-build" -S "$src" -DOPENSIM_OSMESA=OFF -DOPENSIM_BUILD_TESTS=OFF \
+    -DOPENSIM_BUILD_BENCHMARKS=OFF
+  cmake --build "$work/no-osmesa-build" --target opensim_sim opensim_render
+  rm -rf "$work/no-osmesa-prefix"
+  for component in sim image render; do
+    cmake --install "$work/no-osmesa-build" --prefix "$work/no-osmesa-prefix" --component $component
+  done
+  configure "$work/no-osmesa-consumer" -S "$consumer" -DCMAKE_PREFIX_PATH="$work/no-osmesa-prefix" \
+    -DOPENSIM_COMPONENTS="sim;render"
+  cmake --build "$work/no-osmesa-consumer"
+  out=$("$work/no-osmesa-consumer/consumer_render")
+  echo "$out"
+  [[ $out == *"egl: "* && $out != *osmesa* ]] || fail "expected the EGL backend alone"
+  if ldd "$work/no-osmesa-consumer/consumer_render" | grep -q OSMesa; then fail "links libOSMesa"; fi
   ;;
 *) fail "unknown step $step" ;;
 esac
