@@ -105,9 +105,14 @@ void DormandPrince::advance(ParticleSystem& system, const ForceSet& forces, doub
   noteSize(6 * Eigen::Index(system.size()));
   if (system.empty()) return;
   load(system);
+  // Pinned particles never move: their components stay out of the error norm.
+  const Eigen::Index n = system.size();
+  free_.setOnes(3, 2 * n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (system.isBlocked(int(i))) free_.col(i).setZero(), free_.col(n + i).setZero();
   try {
     nextStep_ = particles_.advance(ParticleRhs{system, forces, x_, v_, a_}, system.time(), state_,
-                                   duration, nextStep_, tolerances, stats);
+                                   duration, nextStep_, tolerances, stats, &free_);
   } catch (...) {
     store(system);  // the last kept step
     nextStep_ = 0.0;

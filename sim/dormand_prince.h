@@ -5,7 +5,9 @@
 // state and a = F/m) and for plain ODEs y' = f(t, y).
 //
 // Error control: sc_i = atol + rtol max(|y_i|, |y_new_i|) per component (positions and
-// velocities alike), err = sqrt(mean((e_i / sc_i)^2)); a step is kept when err <= 1 and
+// velocities alike), err = sqrt(mean((e_i / sc_i)^2)), the mean over the components that
+// move (free particles' coordinates, on the axes where some free particle's position,
+// velocity or acceleration is not 0 when advance() starts); a step is kept when err <= 1 and
 // redone smaller otherwise; the next step is h min(10, max(0.2, 0.9 err^(-1/5))) (no growth
 // right after a rejection). The controller works on err^2 (no square root), with the weights
 // 1 / sc_i formed before the last stage and err^(-1/5) from a table and a polynomial (to
@@ -54,7 +56,7 @@ class DormandPrince {
 
   DormandPrinceCore<Eigen::Matrix3Xd> particles_;  // state: x then v, 2n columns
   DormandPrinceCore<Eigen::VectorXd> ode_;
-  Eigen::Matrix3Xd state_, x_, v_, a_;
+  Eigen::Matrix3Xd state_, x_, v_, a_, free_;
   double nextStep_ = 0.0;
   Eigen::Index size_ = -1;
 };

@@ -121,15 +121,17 @@ class DormandPrinceCore {
   // Adaptive over [t, t + duration], landing exactly on its end; h is the first trial step
   // (<= 0: one is picked). Returns the step to try next. Throws std::runtime_error when the
   // step underflows or tolerances.maxSteps is exceeded; y then holds the last kept step.
+  // free: 1 for the components that may move, 0 for the others (nullptr: all may); of
+  // these, a row of a 3-row state (an axis) that is 0 in y and in y' counts neither.
   template <class Rhs>
   double advance(Rhs&& f, double t0, State& y, double duration, double h, const Tolerances& tol,
-                 SolverStats& stats) {
+                 SolverStats& stats, const State* free = nullptr) {
     size(y);
     const double tEnd = t0 + duration;
-    const double rootMeanScale = std::sqrt(double(y.size()));  // sc_i sqrt(n): err^2 = sum
     double t = t0;
     f(t, y, k_[0]);
     ++stats.evaluations;
+    const double rootMeanScale = countedComponents(y, free);  // sc_i sqrt(n): err^2 = sum
     if (!(h > 0.0))
       h = tol.initialStep > 0.0 ? tol.initialStep : startingStep(f, t, y, duration, tol, stats);
     h = std::min(h, tol.maxStep);
@@ -260,6 +262,25 @@ class DormandPrinceCore {
     w_ = ((tol.atol + tol.rtol * y.array().abs().max(yNew_.array().abs())) * rootMeanScale)
              .inverse()
              .matrix();
+    if (masked_) w_.array() *= mask_.array();
+  }
+
+  // The error norm's mean runs over the components that move: sets mask_ and returns the
+  // square root of their count.
+  double countedComponents(const State& y, const State* free) {
+    masked_ = false;
+    if (!free) return std::sqrt(double(y.size()));
+    mask_ = *free;
+    if constexpr (State::RowsAtCompileTime == 3) {
+      for (int r = 0; r < 3; ++r)
+        if (((y.row(r).array().abs() + k_[0].row(r).array().abs()) * mask_.row(r).array())
+                .maxCoeff() == 0.0)
+          mask_.row(r).setZero();
+    }
+    const double count = mask_.sum();
+    if (count == 0.0) return std::sqrt(double(y.size()));  // nothing moves: any norm will do
+    masked_ = true;
+    return std::sqrt(count);
   }
   double squaredErrorNorm(double h) const {
     const auto& k = k_;
@@ -275,9 +296,10 @@ class DormandPrinceCore {
   template <class Rhs>
   double startingStep(Rhs& f, double t, const State& y, double duration, const Tolerances& tol,
                       SolverStats& stats) {
+    const double count = masked_ ? mask_.sum() : double(y.size());
     const auto scaled = [&](const auto& v) {
-      return std::sqrt((v.array() / (tol.atol + tol.rtol * y.array().abs())).square().sum() /
-                       double(y.size()));
+      const auto e = (v.array() / (tol.atol + tol.rtol * y.array().abs())).square();
+      return std::sqrt((masked_ ? (e * mask_.array()).sum() : e.sum()) / count);
     };
     const double d0 = scaled(y), d1 = scaled(k_[0]);
     double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
@@ -300,6 +322,8 @@ class DormandPrinceCore {
 
   std::array<State, 7> k_;
   State yNew_, w_;  // w_: the error weights (weights())
+  State mask_;      // 1 for the components the norm counts, when masked_
+  bool masked_ = false;
 };
 
 }  // namespace opensim::sim

@@ -92,20 +92,48 @@ TEST(DormandPrince, MeetsItsToleranceOnTheArenstorfOrbit) {
   }
 }
 
-TEST(DormandPrince, ParticlePathAgreesWithThePlainOdePath) {
-  Simulation sim = analysis::arenstorfScene(Integrator::Dopri5);
-  sim.solver().setTolerances(tolerance(1e-9));
-  const double T = analysis::ArenstorfOrbit::period;
-  sim.step(T);
-  Eigen::VectorXd y = analysis::ArenstorfOrbit::initial();
-  OdeSolver solver(Integrator::Dopri5);
-  solver.setTolerances(tolerance(1e-9));
-  solver.advance(analysis::arenstorfRhs(), 0.0, y, T);
-  // The same method on the same equations; the particle path's error norm also counts z
-  // and v_z (always 0), which changes the steps slightly: both are within 1000 tol.
-  EXPECT_NEAR(sim.particles().position(0).x(), y[0], 2e-6);
-  EXPECT_NEAR(sim.particles().position(0).y(), y[1], 2e-6);
-  EXPECT_EQ(sim.particles().position(0).z(), 0.0);
+// The error norm runs over the components that move: the free particle's x, y, v_x, v_y,
+// not z and v_z (always 0) nor a pinned sun's. So the particle path takes exactly the steps
+// of the plain ODE in (x, y, v_x, v_y) under the same tolerance (it used to divide by all
+// 6n components, a tolerance about sqrt(3) looser on Arenstorf and on the pinned-sun orbit).
+TEST(DormandPrince, ParticlePathTakesThePlainOdeStepsOnArenstorf) {
+  for (double tol : {1e-7, 1e-9}) {
+    Simulation sim = analysis::arenstorfScene(Integrator::Dopri5);
+    sim.solver().setTolerances(tolerance(tol));
+    const double T = analysis::ArenstorfOrbit::period;
+    sim.step(T);
+    Eigen::VectorXd y = analysis::ArenstorfOrbit::initial();
+    OdeSolver solver(Integrator::Dopri5);
+    solver.setTolerances(tolerance(tol));
+    solver.advance(analysis::arenstorfRhs(), 0.0, y, T);
+    EXPECT_EQ(sim.solver().stats().accepted, solver.stats().accepted) << tol;
+    EXPECT_EQ(sim.solver().stats().rejected, solver.stats().rejected) << tol;
+    // The same steps of the same method: rounding apart, the same orbit.
+    EXPECT_NEAR(sim.particles().position(0).x(), y[0], 1e-9);
+    EXPECT_NEAR(sim.particles().position(0).y(), y[1], 1e-9);
+    EXPECT_EQ(sim.particles().position(0).z(), 0.0);
+    // And its return error within the safety factor of the plain-ODE test above.
+    const Eigen::VectorXd y0 = analysis::ArenstorfOrbit::initial();
+    EXPECT_LE((sim.particles().position(0).head<2>() - y0.head<2>()).norm(), 1000.0 * tol);
+  }
+}
+
+TEST(DormandPrince, PinnedSunKeplerTakesThePlainOdeSteps) {
+  const analysis::KeplerOrbit orbit;  // e = 0.9
+  for (double tol : {1e-7, 1e-9}) {
+    Simulation sim = analysis::keplerScene(orbit, Integrator::Dopri5);
+    sim.solver().setTolerances(tolerance(tol));
+    sim.step(orbit.period());
+    Eigen::VectorXd y = analysis::keplerOdeState(orbit.initial());
+    OdeSolver solver(Integrator::Dopri5);
+    solver.setTolerances(tolerance(tol));
+    solver.advance(analysis::keplerRhs(orbit.GM), 0.0, y, orbit.period());
+    EXPECT_EQ(sim.solver().stats().accepted, solver.stats().accepted) << tol;
+    EXPECT_EQ(sim.solver().stats().rejected, solver.stats().rejected) << tol;
+    const Eigen::Vector3d x = sim.particles().position(analysis::kPlanet);
+    EXPECT_NEAR(x.x(), y[0], 1e-9);
+    EXPECT_NEAR(x.y(), y[1], 1e-9);
+  }
 }
 
 TEST(DormandPrince, StepSizeUnderflowAndTooManyStepsAreClearErrors) {
