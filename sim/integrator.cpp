@@ -290,20 +290,4 @@ Eigen::VectorXd solveOde(Integrator method, const OdeFunction& f, double t0,
   return y;
 }
 
-Eigen::VectorXd solveOdeAdaptive(const OdeFunction& f, double t0, const Eigen::VectorXd& y0,
-                                 double tEnd, const Tolerances& tolerances, SolverStats* stats) {
-  if (!(std::isfinite(t0) && std::isfinite(tEnd) && tEnd > t0)) {
-    std::ostringstream msg;
-    msg << "solveOdeAdaptive: need finite t0 < tEnd, got t0 = " << t0 << ", tEnd = " << tEnd;
-    throw std::invalid_argument(msg.str());
-  }
-  DormandPrince dopri;
-  SolverStats local;
-  Eigen::VectorXd y = y0;
-  dopri.advance([&f](double s, const Eigen::VectorXd& z, Eigen::VectorXd& dz) { dz = f(s, z); }, t0,
-                y, tEnd - t0, tolerances, local);
-  if (stats) *stats += local;
-  return y;
-}
-
 }  // namespace opensim::sim

@@ -110,17 +110,6 @@ class Solver {
   const SolverStats& stats() const { return stats_; }
   void resetStats() { stats_ = {}; }
 
-  // The thesis's names: solver.euler(ps, forces, dt), solver.rungeKutta4(...).
-  void euler(ParticleSystem& s, const ForceSet& f, double dt) {
-    stepWith(Integrator::Euler, s, f, dt);
-  }
-  void rungeKutta2(ParticleSystem& s, const ForceSet& f, double dt) {
-    stepWith(Integrator::Heun, s, f, dt);
-  }
-  void rungeKutta4(ParticleSystem& s, const ForceSet& f, double dt) {
-    stepWith(Integrator::RK4, s, f, dt);
-  }
-
  private:
   void stepWith(Integrator method, ParticleSystem& system, const ForceSet& forces, double dt);
   // a = F(x, v, t) / m into acc_ (blocked particles have inverse mass 0).
@@ -159,11 +148,6 @@ Eigen::VectorXd solveOdeStep(Integrator method, const OdeFunction& f, double t,
 // `steps` steps of size h from (t0, y0).
 Eigen::VectorXd solveOde(Integrator method, const OdeFunction& f, double t0,
                          const Eigen::VectorXd& y0, double h, int steps);
-// y(tEnd) by the adaptive Dopri5 under `tolerances`, from (t0, y0); adds to *stats if given.
-Eigen::VectorXd solveOdeAdaptive(const OdeFunction& f, double t0, const Eigen::VectorXd& y0,
-                                 double tEnd, const Tolerances& tolerances = {},
-                                 SolverStats* stats = nullptr);
-
 // The plain-ODE path without allocation per step: f writes dy/dt into a buffer (OdeRhs), and
 // the stage vectors are kept between steps. For loops that step an ODE many times.
 class OdeSolver {
