@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds and runs the whole test suite twice: the Release preset,
-# then the debug preset under ASan/UBSan with leak detection (CMakePresets.json; leaks inside
-# third-party libraries are suppressed by tests/sanitizers/lsan.supp, nothing else). The
-# debug test preset sets OPENSIM_SANITIZED=1 for tests that need a lighter workload there.
+# Installs what is missing, builds and runs the test suite twice: the Release preset (every
+# test), then the debug preset under ASan/UBSan with leak detection (CMakePresets.json; leaks
+# inside third-party libraries are suppressed by tests/sanitizers/lsan.supp, nothing else).
+# The sanitizer pass builds and runs the tests labelled `sanitized`: the layers that read
+# untrusted input or do the arithmetic (base, sim, analysis, image, the fuzz corpus replay).
+# The GL, demo and program suites run in the Release pass only: their ASan build alone is
+# about 3.7x the Release compile and would take CI past its time limit.
 # Arguments go to both ctest runs; OPENSIM_TEST_PASSES="release" skips the sanitizer pass.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -9,4 +9,4 @@ add_executable(opensim_analysis_tests
 )
 target_link_libraries(opensim_analysis_tests PRIVATE opensim::analysis opensim::sim GTest::gtest_main
                                                      opensim_warnings)
-gtest_discover_tests(opensim_analysis_tests)
+gtest_discover_tests(opensim_analysis_tests PROPERTIES LABELS sanitized)

@@ -24,4 +24,4 @@ target_link_libraries(opensim_fuzz_replay_tests PRIVATE opensim_compare_command 
                       opensim::sim PkgConfig::REPLAY_MUPARSER GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_fuzz_replay_tests PRIVATE
   OPENSIM_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/fuzz/corpus")
-gtest_discover_tests(opensim_fuzz_replay_tests)
+gtest_discover_tests(opensim_fuzz_replay_tests PROPERTIES LABELS sanitized)

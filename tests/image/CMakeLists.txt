@@ -30,4 +30,4 @@ target_compile_definitions(opensim_image_tests PRIVATE
   OPENSIM_IDIFF="${OPENSIM_IDIFF}"
   OPENSIM_COMPARE_TOOL="$<TARGET_FILE:opensim_compare>")
 add_dependencies(opensim_image_tests opensim_compare)
-gtest_discover_tests(opensim_image_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(opensim_image_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sanitized)

@@ -21,4 +21,4 @@ target_link_libraries(opensim_sim_tests PRIVATE opensim::sim opensim::io GTest::
                                                 opensim_warnings)
 target_compile_definitions(opensim_sim_tests PRIVATE
   OPENSIM_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-gtest_discover_tests(opensim_sim_tests)
+gtest_discover_tests(opensim_sim_tests PROPERTIES LABELS sanitized)
