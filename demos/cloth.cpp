@@ -91,10 +91,10 @@ DemoInfo clothDemo() {
   d.defaultOverlays = "";
   d.params = {
       real("ks", 30, 0.1, 1e4, "spring stiffness of every edge"),
-      real("kd", 2, 0, 100, "spring damping along each spring"),
+      real("kd", 2, 0, 10, "spring damping along each spring"),
       real("g", 9, 0, 100, "gravity: the weight is (0, -g, 0) times the mass"),
       real("viscosity", 0.1, 0, 100, "air viscosity k (force -k v)"),
-      real("mass", 1, 0.001, 1000, "mass of every particle"),
+      real("mass", 1, 0.2, 1000, "mass of every particle"),
       // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
       // "cloth rk4 x1" (`opensim bench demos`).
       integratorParam(sim::Integrator::RK4),

@@ -106,9 +106,9 @@ DemoInfo reconstructionDemo() {
       real("radius", 50, 1, 95, "radius r of the sphere the field converges on"),
       real("gain", 0.02, 1e-5, 10, "field amplitude k: force per unit distance from the sphere"),
       real("ks", 0.002, 0, 100, "spring stiffness of every mesh edge"),
-      real("kd", 0.001, 0, 100, "spring damping"),
+      real("kd", 0.001, 0, 1, "spring damping"),
       real("viscosity", 0.2, 0, 100, "viscosity k (force -k v)"),
-      real("mass", 1, 0.001, 1000, "mass of every particle"),
+      real("mass", 1, 0.02, 1000, "mass of every particle"),
       real("scale", 0.4, 0.05, 1.1, "scale of the 100-unit cube mesh (0.4: edge 40)"),
       real("timelapse", 6, 0.1, 100, "simulated seconds shown per video second"),
       // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row

@@ -148,8 +148,19 @@ std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
   render::Renderer renderer(context,
                             options.shaders.empty() ? locateShaders() : options.shaders);
   const Overlays none;
-  // Before any file is written: build every demo and draw its first frame, so a bad
-  // parameter, a missing or oversized texture or asset fails the run with nothing changed.
+  // Before any file is written: load every texture (a demo may draw one only late in its
+  // timeline), build every demo and draw its first frame, so a bad parameter, a missing or
+  // oversized texture or asset fails the run with nothing changed.
+  std::error_code ec;
+  for (fs::directory_iterator it(assets.root() / "textures", ec), end; !ec && it != end;
+       it.increment(ec)) {
+    if (it->path().extension() != ".png") continue;
+    try {
+      renderer.texture(it->path());
+    } catch (const std::exception& e) {
+      throw ParamError(e.what());
+    }
+  }
   for (const DemoInfo* info : demos) {
     try {
       DrawContext probe{renderer, options.overlays ? *options.overlays : none, assets,

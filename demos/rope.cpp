@@ -138,8 +138,8 @@ DemoInfo ropeDemo() {
       real("spacing", 10, 0.1, 100, "start distance between neighbours (the rope is horizontal)"),
       real("rest", 10, 0, 100, "rest length of each spring (setConstants' first value)"),
       real("ks", 20, 0.01, 1e4, "spring stiffness"),
-      real("kd", 2, 0, 1e3, "spring damping (along the spring only)"),
-      real("mass", 1, 1e-3, 1e3, "mass of every particle"),
+      real("kd", 2, 0, 10, "spring damping (along the spring only)"),
+      real("mass", 1, 0.2, 1e3, "mass of every particle"),
       real("g", 9, 0, 100, "gravity (downwards; the thesis uses 9)"),
       real("drag", 0, 0, 100, "air drag k in f = -k v (0 in the thesis)"),
       // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row

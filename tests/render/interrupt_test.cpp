@@ -102,7 +102,8 @@ TEST_F(InterruptTest, SigintLeavesAPlayableFileOfTheFramesSoFar) {
   const int frames = reportedFrames(r.output);
   EXPECT_GE(frames, 5) << r.output;
   ASSERT_TRUE(fs::exists(out));
-  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+  for (const auto& e : fs::directory_iterator(dir))  // the writer's temporary is gone
+    EXPECT_EQ(e.path().filename().string().find("partial"), std::string::npos) << e.path();
   const testing::DecodedVideo video = testing::decodeVideo(out);
   EXPECT_EQ(static_cast<int>(video.frames.size()), frames);
   EXPECT_EQ(video.width, 64);
