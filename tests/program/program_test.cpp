@@ -183,8 +183,9 @@ TEST(Program, ToleranceRefusesAChosenSettingAndAnImpossibleTolerance) {
   EXPECT_FALSE(fs::exists(out / "collision")) << "nothing rendered on bad input";
 }
 
-TEST(Program, MissingAssetNamesTheFileAndTheRegenerateCommandAndKeepsEarlierOutput) {
-  // A demo that loads a mesh, rendered after one that does not: the first one's files stay.
+TEST(Program, MissingAssetNamesTheFileAndTheRegenerateCommandBeforeWritingAnything) {
+  // A demo that loads a mesh, after one that does not: every demo is built before any file
+  // is written, so the run fails at once and writes nothing.
   const od::DemoInfo* meshDemo = nullptr;
   for (const auto& d : od::registry()) {
     if (d.name == "water" || d.name == "cloth" || d.name == "fireball") meshDemo = &d;
@@ -197,10 +198,10 @@ TEST(Program, MissingAssetNamesTheFileAndTheRegenerateCommandAndKeepsEarlierOutp
   const ProgramRun r = run("render " + first + " " + meshDemo->name +
                         " --width 64 --height 48 --seconds 0.1 --out " + out.string(),
                     "OPENSIM_ASSETS=/nonexistent/assets");
-  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("/nonexistent/assets/meshes/"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("make_assets"), std::string::npos) << r.output;
-  EXPECT_TRUE(fs::exists(out / first / (first + ".mp4"))) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << r.output;
 }
 
 TEST(Program, HelpWorksForEveryCommand) {
