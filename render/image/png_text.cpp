@@ -2,19 +2,7 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <unistd.h>
-
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#endif
-#include <stb/stb_image_write.h>  // the implementation is in image.cpp
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
 
 namespace opensim::image {
 namespace {
@@ -109,36 +97,10 @@ std::vector<TextChunk> readTextChunks(std::span<const std::uint8_t> png) {
 
 void writePngWithText(const std::filesystem::path& path, const Image& image,
                       const std::vector<TextChunk>& chunks) {
-  if (image.empty() || image.rgba.size() != size_t(image.width) * size_t(image.height) * 4) {
-    throw ImageError(path.string() + ": refusing to write an empty or malformed image");
-  }
-  std::vector<std::uint8_t> png;
-  const auto append = [](void* context, void* data, int size) {
-    auto& bytes = *static_cast<std::vector<std::uint8_t>*>(context);
-    const auto* p = static_cast<const std::uint8_t*>(data);
-    bytes.insert(bytes.end(), p, p + size);
-  };
-  if (!stbi_write_png_to_func(append, &png, image.width, image.height, 4, image.rgba.data(),
-                              image.width * 4)) {
-    throw ImageError(path.string() + ": cannot encode the PNG");
-  }
-  const auto bytes = withTextChunks(png, chunks);
-  const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(long(::getpid()));
-  {
-    std::ofstream file(tmp, std::ios::binary);
-    file.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-    if (!file.flush()) {
-      file.close();
-      std::remove(tmp.c_str());
-      throw ImageError(path.string() + ": cannot write PNG (is the folder writable?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw ImageError(path.string() + ": cannot move the finished PNG into place: " + ec.message());
-  }
+  const std::string png = encodePng(image, path.string());
+  const auto bytes = withTextChunks(
+      {reinterpret_cast<const std::uint8_t*>(png.data()), png.size()}, chunks);
+  writePngBytes(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 
 }  // namespace opensim::image
