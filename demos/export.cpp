@@ -2,8 +2,10 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
 
+#include "base/output_file.h"
 #include "demos/params.h"
 
 namespace opensim::demos {
@@ -24,7 +26,7 @@ constexpr Attribute kAttributes[] = {
 };
 constexpr const char* kVectorColumns[] = {"x", "y", "z", "vx", "vy", "vz"};
 
-void writeCsv(std::ofstream& out, const sim::ParticleSystem& p) {
+void writeCsv(std::ostream& out, const sim::ParticleSystem& p) {
   out << "id,t";
   for (const char* c : kVectorColumns) out << ',' << c;
   for (const auto& a : kAttributes) out << ',' << a.name;
@@ -44,7 +46,7 @@ void writeCsv(std::ofstream& out, const sim::ParticleSystem& p) {
   }
 }
 
-void writePly(std::ofstream& out, const sim::ParticleSystem& p) {
+void writePly(std::ostream& out, const sim::ParticleSystem& p) {
   out << "ply\nformat binary_little_endian 1.0\ncomment OpenSIM particles at t = " << p.time()
       << "\nelement vertex " << p.size() << '\n';
   for (const char* c : kVectorColumns) out << "property float " << c << '\n';
@@ -74,13 +76,9 @@ fs::path exportFrame(ExportFormat format, const fs::path& folder, const std::str
   char name[32];
   std::snprintf(name, sizeof name, "_%05d.%s", frame, format == ExportFormat::Csv ? "csv" : "ply");
   const fs::path path = folder / (scene + name);
-  const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    format == ExportFormat::Csv ? writeCsv(out, particles) : writePly(out, particles);
-    if (!out.flush()) throw std::runtime_error(path.string() + ": cannot write the export");
-  }
-  fs::rename(tmp, path);
+  std::ostringstream out(std::ios::binary);  // one frame at a time, through the writer
+  format == ExportFormat::Csv ? writeCsv(out, particles) : writePly(out, particles);
+  base::writeFileAtomic(path, out.view());
   return path;
 }
 

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "base/output_file.h"
 #include "demos/catalogue.h"
 #include "demos/demo.h"
 #include "demos/run_record.h"
@@ -269,14 +270,7 @@ void writeGallery(const fs::path& root) {
       "<script>document.querySelectorAll('.math').forEach(function(e){katex.render("
       "e.textContent,e,{displayMode:e.classList.contains('display'),throwOnError:false,"
       "strict:false});});</script>\n</body></html>\n";
-  const fs::path path = root / "index.html";
-  const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream file(tmp);
-    file << html;
-    if (!file.flush()) throw std::runtime_error(path.string() + ": cannot write the gallery page");
-  }
-  fs::rename(tmp, path);
+  base::writeFileAtomic(root / "index.html", html);
 }
 
 }  // namespace opensim::demos

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/output_file.h"
 #include "demos/particle_demo.h"
 
 namespace opensim::demos {
@@ -55,7 +56,7 @@ void PlotRecorder::writeCsv(const std::filesystem::path& folder, const std::stri
   size_t at = 0;
   for (const auto& plot : plots_) {
     const size_t count = kind(plot).series.size();
-    std::ofstream out(folder / (scene + "_" + plot + ".csv"));
+    std::ostringstream out;
     out << "t";
     for (size_t k = 0; k < count; ++k) out << ',' << series_[at + k].name;
     out << '\n';
@@ -69,7 +70,7 @@ void PlotRecorder::writeCsv(const std::filesystem::path& folder, const std::stri
       }
       out << '\n';
     }
-    if (!out.flush()) throw std::runtime_error((folder / (scene + "_" + plot + ".csv")).string() + ": cannot write");
+    base::writeFileAtomic(folder / (scene + "_" + plot + ".csv"), out.view());
     at += count;
   }
 }

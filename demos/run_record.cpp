@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "base/output_file.h"
 #include "demos/frame_source.h"
 #include "demos/particle_demo.h"
 #include "opensim/version.h"
@@ -222,13 +223,7 @@ RunRecord readRunRecord(const fs::path& folder) {
 }
 
 void writeRunRecord(const fs::path& folder, const RunRecord& record) {
-  const fs::path path = folder / "run.json", tmp = folder / ("run.json.tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp);
-    out << record.toJson();
-    if (!out.flush()) throw std::runtime_error(path.string() + ": cannot write");
-  }
-  fs::rename(tmp, path);
+  base::writeFileAtomic(folder / "run.json", record.toJson());
 }
 
 RunFolder::RunFolder(fs::path root, std::string name, std::string scene)
