@@ -221,31 +221,4 @@ std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
   return results;
 }
 
-void writeIndexPage(const fs::path& out, const std::vector<DemoResult>& results) {
-  std::string html =
-      "<!doctype html><html><head><meta charset='utf-8'><title>OpenSIM demos</title>"
-      "<style>body{font-family:sans-serif;background:#111;color:#ddd;margin:2em}"
-      "section{margin-bottom:2em}video,img{max-width:32%;margin:2px;border:1px solid #333}"
-      "a{color:#8cf}.err{color:#f88}</style></head><body><h1>OpenSIM demos</h1>\n";
-  for (const auto& r : results) {
-    const DemoInfo& info = findDemo(r.name);
-    html += "<section><h2>" + info.title + " <small>(thesis " + info.section + ")</small></h2>";
-    html += "<p>" + info.description + " &mdash; <a href='../docs/demos/" + r.name +
-            ".md'>notes</a></p>";
-    if (!r.error.empty()) html += "<p class='err'>failed: " + r.error + "</p>";
-    if (!r.previous.empty()) html += "<p class='err'>" + r.previous + "</p>";
-    if (!r.video.empty() && r.error.empty()) {
-      html += "<video controls loop muted src='" + fs::relative(r.video, out).string() +
-              "'></video>";
-    }
-    for (const auto& s : r.stills) {
-      html += "<img src='" + fs::relative(s, out).string() + "' alt='" + s.filename().string() +
-              "'>";
-    }
-    html += "</section>\n";
-  }
-  html += "</body></html>\n";
-  base::writeFileAtomic(out / "index.html", html);
-}
-
 }  // namespace opensim::demos

@@ -55,8 +55,6 @@ void checkSettings(const std::vector<const DemoInfo*>& demos,
 std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
                                     const RenderOptions& options);
 
-// Writes out/index.html showing every rendered demo's video and stills (atomically).
-void writeIndexPage(const std::filesystem::path& out, const std::vector<DemoResult>& results);
 
 // The shaders folder: locateDataFolder("shaders", "OPENSIM_SHADERS", "mesh.vert").
 std::filesystem::path locateShaders();
