@@ -31,6 +31,7 @@ add_subdirectory(sim)
 add_subdirectory(analysis)
 add_subdirectory(io)
 add_subdirectory(render)
+add_subdirectory(scene)
 add_subdirectory(demos)
 add_subdirectory(tools)
 

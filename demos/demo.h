@@ -1,10 +1,11 @@
-// The template every demo follows (Box2D-samples style): a small class whose constructor
-// builds the scene from its parameters, `step` advances the simulation by one video frame and
-// `draw` draws the current state. Each demo is one .cpp file in demos/, listed once in
-// registry.cpp with its name, description and thesis section.
+// The interface every demo follows (Box2D-samples style): built from its parameters, `step`
+// advances the simulation by one video frame and `draw` draws the current state. A demo is a
+// scene file (scenes/NAME.toml, read by SceneDemo) or a C++ class in demos/; registry.cpp
+// lists them with their name, description and thesis section.
 #pragma once
 
 #include <Eigen/Core>
+#include <deque>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -15,6 +16,7 @@
 
 namespace opensim::sim {
 class ParticleSystem;
+class Simulation;
 }
 namespace opensim::render {
 class Renderer;
@@ -61,6 +63,8 @@ class Demo {
   virtual void draw(DrawContext& context) const = 0;
   // The particles, for tests, hashes and the generic overlays.
   virtual const sim::ParticleSystem& particles() const = 0;
+  // The whole simulation (forces, solver statistics), for overlays, costs and tests.
+  virtual const sim::Simulation& simulation() const = 0;
   virtual double time() const = 0;
   // Short solver description for the overlay, e.g. "RK4, dt 0.01".
   virtual std::string solverLabel() const = 0;
@@ -85,22 +89,34 @@ struct DemoInfo {
   std::string name;         // command-line name, e.g. "charges"
   std::string title;        // overlay title, e.g. "Electric charges"
   std::string description;  // one line
-  std::string section;      // thesis section, e.g. "5.1.1"
+  std::string section;      // thesis section, e.g. "5.1.1"; empty for an effect the thesis lacks
   double defaultSeconds = 10;
   std::vector<double> stillTimes;  // moments (s) written as PNG by default
   std::string defaultOverlays;     // used when --show is not given, e.g. "velocities,forces"
   std::vector<ParamSpec> params;
   ErrorMeasure accuracy;  // see ErrorMeasure; every demo states one
   std::function<std::unique_ptr<Demo>(const Params&, const Assets&)> create;
+  // A scene file's demo: built from the raw --set assignments (already checked against
+  // `params`), so only the keys given change the file. Used instead of `create` when set.
+  std::function<std::unique_ptr<Demo>(const std::vector<std::string>&, const Assets&)>
+      createFromSettings;
+  std::filesystem::path file;  // the scene file a scene's entry was read from
+  // "Title  (thesis 5.1.3)", or the title alone when there is no section.
+  std::string heading() const;
 
   // Resolves `assignments` against `params` and builds the demo.
   std::unique_ptr<Demo> make(const std::vector<std::string>& assignments,
                              const Assets& assets) const;
 };
 
-// Every demo, in thesis order.
-const std::vector<DemoInfo>& registry();
-// Throws ParamError listing the valid names if `name` is unknown.
+// Every demo, in thesis order, then the scenes of the folders given to addSceneFolder.
+const std::deque<DemoInfo>& registry();
+// Throws ParamError listing the valid names if `name` is unknown. A name ending in .toml is
+// a scene file: it is loaded (a bad one throws ParamError with every FILE:LINE:COL error)
+// and added to the registry, or the registered demo built from that same file is returned.
 const DemoInfo& findDemo(const std::string& name);
+// Adds every *.toml scene of `folder` to the registry (`opensim list --scenes DIR`,
+// $OPENSIM_SCENES); call before the registry is used to render.
+void addSceneFolder(const std::filesystem::path& folder);
 
 }  // namespace opensim::demos

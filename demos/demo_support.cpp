@@ -56,7 +56,13 @@ fs::path Assets::file(const std::string& relative) const {
 
 std::unique_ptr<Demo> DemoInfo::make(const std::vector<std::string>& assignments,
                                      const Assets& assets) const {
-  return create(Params::resolve(name, params, assignments), assets);
+  const Params resolved = Params::resolve(name, params, assignments);  // checks every value
+  if (createFromSettings) return createFromSettings(assignments, assets);
+  return create(resolved, assets);
+}
+
+std::string DemoInfo::heading() const {
+  return section.empty() ? title : title + "  (thesis " + section + ")";
 }
 
 }  // namespace opensim::demos

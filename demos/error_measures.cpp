@@ -8,10 +8,8 @@
 
 namespace opensim::demos {
 
-const sim::Simulation& simulationOf(const Demo& demo, const char* who) {
-  const auto* particleDemo = dynamic_cast<const ParticleDemo*>(&demo);
-  if (!particleDemo) throw std::logic_error(std::string(who) + " needs a ParticleDemo");
-  return particleDemo->simulation();
+const sim::Simulation& simulationOf(const Demo& demo, const char* /*who*/) {
+  return demo.simulation();
 }
 
 double largestSide(const Eigen::Matrix3Xd& x) {

@@ -36,7 +36,7 @@ void drawTitle(render::Renderer& r, const DemoInfo& info, const Demo& demo, int 
               small = std::max(8.0f, float(height) / 34.0f);
   const int margin = std::max(4, height / 40);
   const render::Color white(1, 1, 1, 0.95f), grey(0.8f, 0.85f, 0.9f, 0.85f);
-  r.drawText(margin, margin, info.title + "  (thesis " + info.section + ")", big, white);
+  r.drawText(margin, margin, info.heading(), big, white);
   r.drawText(margin, margin + int(big * 1.3f), timeAndSolver(demo), small, grey);
 }
 

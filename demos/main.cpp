@@ -11,6 +11,7 @@
 #include "demos/compare_command.h"
 #include "demos/demo.h"
 #include "demos/render_job.h"
+#include "demos/scene_commands.h"
 #include "demos/solver_choice.h"
 
 namespace od = opensim::demos;
@@ -20,7 +21,8 @@ namespace {
 void printList() {
   std::printf("%-16s %-8s %s\n", "DEMO", "THESIS", "DESCRIPTION");
   for (const auto& d : od::registry()) {
-    std::printf("%-16s %-8s %s\n", d.name.c_str(), d.section.c_str(), d.description.c_str());
+    std::printf("%-16s %-8s %s\n", d.name.c_str(), d.section.empty() ? "-" : d.section.c_str(),
+                d.description.c_str());
   }
 }
 
@@ -231,6 +233,7 @@ int main(int argc, char** argv) {
   });
 
   od::addCompareCommand(app, [&](int code) { exitCode = code; });
+  od::addSceneCommands(app, [&](int code) { exitCode = code; });
   od::addBenchCommand(app, [&](int code) { exitCode = code; });
 
   try {

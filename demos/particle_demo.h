@@ -31,7 +31,7 @@ class ParticleDemo : public Demo {
   double time() const override { return sim_.time(); }
   std::string solverLabel() const override;
 
-  const sim::Simulation& simulation() const { return sim_; }
+  const sim::Simulation& simulation() const override { return sim_; }
 
  protected:
   // ss.createFromMesh(mesh, SPRINGSYSTEM_USE_MESH_SIZE, ks, kd): a particle of `mass` per

@@ -148,7 +148,8 @@ void writeIndexPage(const fs::path& out, const std::vector<DemoResult>& results)
       "a{color:#8cf}.err{color:#f88}</style></head><body><h1>OpenSIM demos</h1>\n";
   for (const auto& r : results) {
     const DemoInfo& info = findDemo(r.name);
-    html += "<section><h2>" + info.title + " <small>(thesis " + info.section + ")</small></h2>";
+    html += "<section><h2>" + info.title +
+            (info.section.empty() ? "" : " <small>(thesis " + info.section + ")</small>") + "</h2>";
     html += "<p>" + info.description + " &mdash; <a href='../docs/demos/" + r.name +
             ".md'>notes</a></p>";
     if (!r.error.empty()) html += "<p class='err'>failed: " + r.error + "</p>";

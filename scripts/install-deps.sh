@@ -13,6 +13,7 @@ packages=(
   libboost-dev                                    # odeint, the integrator peer
   openimageio-tools                               # idiff, the image-compare peer
   gnuplot-nox                                     # work-precision plots
+  libtomlplusplus-dev libmuparser-dev             # scene files (TOML) and their expressions
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,123 @@
+#include "demos/scene_demo.h"
+
+#include <climits>
+#include <cstdlib>
+
+#include "demos/error_measures.h"
+
+#ifndef OPENSIM_SOURCE_SCENES
+#define OPENSIM_SOURCE_SCENES ""
+#endif
+
+namespace opensim::demos {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The solver parameters ParticleDemo starts from; the scene's replace them.
+Params startingSolver() {
+  return Params::resolve("scene", {integratorParam(sim::Integrator::RK4), stepParam(1.0 / 30)}, {});
+}
+
+int toInt(double v) { return int(std::clamp(v, double(INT_MIN), double(INT_MAX))); }
+
+// What `opensim list --params` shows and --set accepts.
+std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
+  std::vector<ParamSpec> out;
+  for (const auto& p : s.params) {
+    out.push_back(p.integer ? integer(p.name, toInt(p.value), toInt(p.min), toInt(p.max), p.help)
+                            : real(p.name, p.value, p.min, p.max, p.help));
+  }
+  out.push_back(integratorParam(sim::parseIntegrator(s.integrator)));
+  out.push_back(stepParam(s.dt));
+  for (const auto& k : s.keys) {
+    if (k.dotted.starts_with("params.") || k.dotted.starts_with("solver.") ||
+        k.dotted.ends_with(".kind"))
+      continue;
+    using scene::Type;
+    const auto& spec = k.spec;
+    if (spec.type == Type::Number) {
+      out.push_back(real(k.dotted, std::stod(k.value), spec.min, spec.max, spec.help));
+    } else if (spec.type == Type::Integer) {
+      out.push_back(integer(k.dotted, toInt(std::stod(k.value)), toInt(spec.min), toInt(spec.max), spec.help));
+    } else if (spec.type == Type::Choice) {
+      std::vector<std::string> choices{k.value};
+      for (const auto& c : spec.choices)
+        if (c != k.value) choices.push_back(c);
+      out.push_back(choice(k.dotted, choices, spec.help));
+    } else if (spec.type == Type::Bool) {
+      out.push_back(choice(k.dotted, {k.value, k.value == "true" ? "false" : "true"}, spec.help));
+    }
+  }
+  return out;
+}
+
+ErrorMeasure measureOf(const scene::Scene& s) {
+  // "deviation" is the only measure the schema offers so far.
+  return deviationFromReference(
+      s.accuracy.sizeName,
+      [](const Demo& run) { return static_cast<const SceneDemo&>(run).scene().look.size; },
+      s.accuracy.tolerance);
+}
+
+}  // namespace
+
+SceneDemo::SceneDemo(const scene::SceneSource& source, const Assets& assets)
+    : ParticleDemo(startingSolver()), scene_(source.build(sim_, assets.root())) {
+  maxDt_ = scene_.dt;
+}
+
+void SceneDemo::draw(DrawContext& context) const {
+  const View view = findView(scene_.look.view);
+  if (!view) throw std::logic_error("no view '" + scene_.look.view + "'");
+  view(*this, context);
+}
+
+DemoInfo sceneDemoInfo(const fs::path& file) {
+  try {
+    const auto source = scene::SceneSource::read(file);
+    sim::Simulation probe;
+    const scene::Scene s = source.build(probe, Assets::locate().root());
+    DemoInfo d;
+    d.name = source.name();
+    d.title = s.title;
+    d.description = s.description;
+    d.section = s.section;
+    d.defaultSeconds = s.length;
+    d.stillTimes = s.stills;
+    d.defaultOverlays = s.overlays;
+    d.params = paramsOf(s);
+    d.accuracy = measureOf(s);
+    d.file = fs::weakly_canonical(file);
+    // Each run reads the file again (a millisecond; toml++ trees do not copy their places).
+    d.createFromSettings = [file = d.file](const std::vector<std::string>& settings,
+                                           const Assets& assets) {
+      try {
+        auto source = scene::SceneSource::read(file);
+        source.set(settings);
+        return std::make_unique<SceneDemo>(source, assets);
+      } catch (const scene::SceneError& e) {
+        throw ParamError(e.what());
+      }
+    };
+    d.create = [make = d.createFromSettings](const Params&, const Assets& assets) {
+      return make({}, assets);
+    };
+    return d;
+  } catch (const scene::SceneError& e) {
+    throw ParamError(e.what());
+  }
+}
+
+fs::path locateScenes() {
+  if (const char* env = std::getenv("OPENSIM_SCENES_BUILTIN"); env && *env) return env;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  for (fs::path dir = exe.parent_path(); !ec && !dir.empty() && dir != dir.root_path();
+       dir = dir.parent_path()) {
+    if (fs::is_regular_file(dir / "scenes" / "rope.toml", ec)) return dir / "scenes";
+  }
+  return OPENSIM_SOURCE_SCENES;
+}
+
+}  // namespace opensim::demos

@@ -1,0 +1,39 @@
+// The generic data-driven demo: a scene file (scene/scene.h) built into a ParticleDemo and
+// drawn by the view its [look] names (scene_views.cpp). The thesis's demos are such files in
+// scenes/; `opensim render rope` and `opensim render scenes/rope.toml` are the same run.
+#pragma once
+
+#include <filesystem>
+
+#include "demos/particle_demo.h"
+#include "scene/scene.h"
+
+namespace opensim::demos {
+
+class SceneDemo : public ParticleDemo {
+ public:
+  // Throws scene::SceneError with every error of the file.
+  SceneDemo(const scene::SceneSource& source, const Assets& assets);
+  void draw(DrawContext& context) const override;
+  const scene::Scene& scene() const { return scene_; }
+
+ private:
+  scene::Scene scene_;
+};
+
+// A view: how a scene is drawn (its camera, its sets' styles, its decorations). The generic
+// "orbit" view draws any scene; others are named components a scene picks with look.view.
+using View = void (*)(const SceneDemo& demo, DrawContext& context);
+// The view of that name; null when none is registered (a test checks every name the schema
+// allows has one).
+View findView(const std::string& name);
+
+// The registry entry of a scene file: its title, parameters (its [params], integrator, dt
+// and every key it sets, dotted), error measure and factory. Throws ParamError carrying
+// every FILE:LINE:COL error of a bad file.
+DemoInfo sceneDemoInfo(const std::filesystem::path& file);
+
+// The built-in scenes folder: $OPENSIM_SCENES_BUILTIN, beside the executable, or the source tree.
+std::filesystem::path locateScenes();
+
+}  // namespace opensim::demos

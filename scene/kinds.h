@@ -1,0 +1,50 @@
+// The kinds of particle sets, forces and colliders a scene may name with `kind = "..."`:
+// each is one entry (name, keys, factory) in its table in kinds.cpp. A factory reads its keys
+// from the entry's Reader and adds what it builds to the scene under construction.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "scene/reader.h"
+#include "sim/mesh.h"
+#include "sim/simulation.h"
+#include "sim/spring.h"
+
+namespace opensim::scene {
+
+// A named range of particles, [first, first + count).
+struct SetRange {
+  int first = 0, count = 0;
+  std::shared_ptr<sim::Mesh> mesh;  // the mesh a `mesh` set was built from (for surfaces)
+};
+
+// The scene being built.
+struct Build {
+  sim::Simulation& sim;
+  std::map<std::string, SetRange>& sets;
+  std::vector<const sim::SpringList*>& springs;  // every spring force's list (overlays)
+  std::filesystem::path sceneFolder, assetsFolder;
+  // A file named by a scene: beside the scene file, else in the assets folder.
+  std::filesystem::path file(const std::string& name) const;
+  // The set named by key `key` of r (reported there when unknown); null then.
+  const SetRange* set(Reader& r, const std::string& key) const;
+};
+
+struct KindEntry {
+  Kind kind;
+  std::function<void(Reader&, Build&)> make;
+};
+
+const std::vector<KindEntry>& setKinds();
+const std::vector<KindEntry>& forceKinds();
+const std::vector<KindEntry>& colliderKinds();
+// The common keys of each of these tables (besides `kind`).
+const Keys& setKeys();
+const Keys& forceKeys();
+const Keys& colliderKeys();
+
+}  // namespace opensim::scene

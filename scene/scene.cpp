@@ -1,0 +1,281 @@
+#include "scene/scene.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "sim/integrator.h"
+
+namespace opensim::scene {
+namespace fs = std::filesystem;
+
+namespace {
+
+SceneError errorAt(Place place, std::string key, std::string message) {
+  return SceneError({{std::move(place), std::move(key), std::move(message)}});
+}
+
+// `over` onto `base`: tables merge key by key, anything else replaces. Values are moved, not
+// copied: a toml++ copy drops the source region (the file:line:column of errors, and the
+// order sets and forces were written in).
+void merge(toml::table& base, toml::table&& over) {
+  for (auto&& [key, value] : over) {
+    auto* mine = base.get(key);
+    if (mine && mine->is_table() && value.is_table()) {
+      merge(*mine->as_table(), std::move(*value.as_table()));
+    } else {
+      base.insert_or_assign(key, std::move(value));
+    }
+  }
+}
+
+// [overrides] must name keys the included scene has (that is what makes it an override).
+void checkOverrides(const toml::table& base, const toml::table& over, const std::string& path,
+                    Diagnostics& d) {
+  for (const auto& [key, value] : over) {
+    const std::string name(key.str()), dotted = path.empty() ? name : path + "." + name;
+    const auto* mine = base.get(key);
+    if (!mine) {
+      std::vector<std::string> keys;
+      for (const auto& [k, v] : base) keys.emplace_back(k.str());
+      const std::string close = nearest(name, keys);
+      d.error(placeOf(value), "overrides." + dotted,
+              "the included scene has no '" + dotted + "'" +
+                  (close.empty() ? "" : "; did you mean '" + close + "'?"));
+    } else if (mine->is_table() && value.is_table()) {
+      checkOverrides(*mine->as_table(), *value.as_table(), dotted, d);
+    }
+  }
+}
+
+toml::table parseFile(const fs::path& file, std::vector<std::string>& files, int depth) {
+  if (depth > 8) throw errorAt({file.string(), 1, 1}, "include", "includes nest deeper than 8 (a cycle?)");
+  toml::table tree;
+  try {
+    tree = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    const auto& s = e.source();
+    throw errorAt({file.string(), int(s.begin.line), int(s.begin.column)}, "",
+                  "TOML syntax: " + std::string(e.description()));
+  }
+  const auto* include = tree.get("include");
+  if (include && include->is_string() && !include->as_string()->get().empty()) {
+    const fs::path base = file.parent_path() / include->as_string()->get();
+    std::error_code ec;
+    if (!fs::is_regular_file(base, ec))
+      throw errorAt(placeOf(*include), "include", "no scene file " + base.string());
+    toml::table merged = parseFile(base, files, depth + 1);
+    merged.erase("include");
+    toml::table overrides;
+    if (auto* o = tree.get("overrides"); o && o->is_table()) overrides = std::move(*o->as_table());
+    tree.erase("overrides");
+    Diagnostics d;
+    checkOverrides(merged, overrides, "", d);
+    d.throwIfAny();
+    merge(merged, std::move(tree));
+    merge(merged, std::move(overrides));
+    tree = std::move(merged);
+  } else if (const auto* o = tree.get("overrides")) {
+    throw errorAt(placeOf(*o), "overrides", "[overrides] needs `include = \"other.toml\"`");
+  }
+  files.push_back(file.string());
+  return tree;
+}
+
+// The keys valid at the top: its own, and the tables.
+Keys topKeys() {
+  Keys keys = topLevelKeys();
+  for (const auto& t : tables()) keys.push_back(keyOf(t.name, Type::String, "", t.help));
+  keys.push_back(keyOf("overrides", Type::String, "", "see include"));
+  return keys;
+}
+
+const toml::table& tableAt(ReadContext& c, const toml::table& parent, const std::string& key,
+                           const std::string& path) {
+  static const toml::table empty;
+  const auto* n = parent.get(key);
+  if (!n) return empty;
+  if (const auto* t = n->as_table()) return *t;
+  c.diagnostics.error(placeOf(*n), path, "expected a table");
+  return empty;
+}
+
+void readParams(ReadContext& c, const toml::table& tree, Scene& scene) {
+  const TableSpec& spec = *findTable("params");
+  for (const auto& [name, node] : inFileOrder(c, tableAt(c, tree, "params", "params"))) {
+    const std::string path = "params." + name;
+    if (!node->is_table()) {
+      c.diagnostics.error(placeOf(*node), path, "expected a table, e.g. { default = 1, min = 0, max = 10 }");
+      continue;
+    }
+    Reader r(c, *node->as_table(), path, spec.keys);
+    SceneParam p{name, r.text("help"), r.number("default"), r.number("min"), r.number("max"),
+                 r.flag("integer")};
+    if (p.value < p.min || p.value > p.max)
+      r.error("default", "outside its own [min, max]");
+    if (p.integer && p.value != double(long(p.value))) r.error("default", "not a whole number");
+    r.finish();
+    c.params[name] = p.value;
+    scene.params.push_back(p);
+  }
+}
+
+// Each entry of a named table with kinds: its kind chosen, then its factory.
+void readEntries(ReadContext& c, const toml::table& tree, const TableSpec& spec,
+                 const std::vector<KindEntry>& kinds, Build& b) {
+  for (const auto& [name, node] : inFileOrder(c, tableAt(c, tree, spec.name, spec.name))) {
+    const std::string path = spec.name + "." + name;
+    if (!node->is_table()) {
+      c.diagnostics.error(placeOf(*node), path, "expected a table with `kind = ...`");
+      continue;
+    }
+    const auto& table = *node->as_table();
+    const auto* kindNode = table.get("kind");
+    const auto names = spec.kindNames();
+    std::string kind = kindNode && kindNode->is_string() ? kindNode->as_string()->get() : "";
+    auto entry = std::find_if(kinds.begin(), kinds.end(), [&](auto& k) { return k.kind.name == kind; });
+    if (entry == kinds.end()) {
+      Reader r(c, table, path, spec.keysFor(""));
+      if (!kindNode) r.error("kind", "missing; expected one of the kinds below");
+      r.text("kind");  // reports the bad value with the nearest valid one
+      continue;
+    }
+    Reader r(c, table, path, spec.keysFor(kind));
+    r.text("kind");
+    const size_t errorsBefore = c.diagnostics.list().size();
+    try {
+      entry->make(r, b);
+    } catch (const std::exception& e) {
+      if (c.diagnostics.list().size() == errorsBefore) r.error("kind", e.what());
+    }
+    r.finish();
+  }
+}
+
+}  // namespace
+
+SceneSource SceneSource::read(const fs::path& file) {
+  SceneSource s;
+  s.file_ = file;
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw errorAt({file.string(), 1, 1}, "", "no such scene file");
+  s.tree_ = parseFile(file, s.files_, 0);
+  return s;
+}
+
+void SceneSource::set(const std::vector<std::string>& assignments) {
+  Diagnostics d;
+  for (const auto& a : assignments) {
+    const auto eq = a.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      d.error({}, a, "expected key=value");
+      continue;
+    }
+    std::string key = a.substr(0, eq);
+    const std::string text = a.substr(eq + 1);
+    const auto* params = tree_.get("params");
+    if (key.find('.') == std::string::npos) {
+      if (params && params->is_table() && params->as_table()->contains(key)) key = "params." + key + ".default";
+      else if (key == "integrator" || key == "dt") key = "solver." + key;
+    }
+    toml::table parsed;
+    try {
+      parsed = toml::parse("v = " + text);
+    } catch (const toml::parse_error&) {
+      parsed.insert("v", text);  // a bare word: a string (rk4, a file name)
+    }
+    toml::table* at = &tree_;
+    std::stringstream parts(key);
+    std::string part, last;
+    std::vector<std::string> path;
+    while (std::getline(parts, part, '.')) path.push_back(part);
+    for (size_t k = 0; k + 1 < path.size(); ++k) {
+      auto* next = at->get(path[k]);
+      if (!next) next = &at->insert(path[k], toml::table{}).first->second;
+      if (!next->is_table()) {
+        d.error({}, key, "'" + path[k] + "' is not a table");
+        at = nullptr;
+        break;
+      }
+      at = next->as_table();
+    }
+    if (at) at->insert_or_assign(path.back(), *parsed.get("v"));
+  }
+  d.throwIfAny();
+}
+
+Scene SceneSource::build(sim::Simulation& sim, const fs::path& assets) const {
+  ReadContext c;
+  c.files = files_;
+  Scene scene;
+  scene.name = name();
+  Reader top(c, tree_, "", topKeys());
+  scene.title = top.text("title");
+  if (scene.title.empty()) scene.title = scene.name;
+  scene.description = top.text("description");
+  scene.section = top.text("section");
+  scene.length = top.number("length");
+  scene.stills = top.numbers("stills");
+  scene.overlays = top.text("overlays");
+  top.text("include");
+  top.finish();
+
+  readParams(c, tree_, scene);
+
+  Reader solver(c, tableAt(c, tree_, "solver", "solver"), "solver", findTable("solver")->keys);
+  scene.integrator = solver.text("integrator");
+  scene.dt = solver.number("dt");
+  solver.finish();
+  sim.setIntegrator(sim::parseIntegrator(scene.integrator));
+
+  Build b{sim, scene.ranges, scene.springs, file_.parent_path(), assets};
+  readEntries(c, tree_, *findTable("sets"), setKinds(), b);
+  // The generic view's per-set look, in the order the sets were made.
+  for (const auto& [name, node] : inFileOrder(c, tableAt(c, tree_, "sets", "sets"))) {
+    auto range = scene.ranges.find(name);
+    if (range == scene.ranges.end() || !node->is_table()) continue;
+    Reader r(c, *node->as_table(), "sets." + name, setKeys());
+    scene.sets.push_back({name, r.text("style"), range->second.first, range->second.count,
+                          r.number("style_radius"), r.color("style_color")});
+  }
+  c.read.erase(std::remove_if(c.read.begin(), c.read.end(),
+                              [&, seen = std::map<std::string, int>()](const ReadKey& k) mutable {
+                                return seen[k.dotted]++ > 0;
+                              }),
+               c.read.end());
+  readEntries(c, tree_, *findTable("forces"), forceKinds(), b);
+  readEntries(c, tree_, *findTable("colliders"), colliderKinds(), b);
+
+  Reader look(c, tableAt(c, tree_, "look", "look"), "look", findTable("look")->keys);
+  Look& l = scene.look;
+  l.view = look.text("view");
+  l.size = look.number("size");
+  l.target = look.vec3("target");
+  l.distance = look.number("distance");
+  l.azimuth = look.number("azimuth");
+  l.elevation = look.number("elevation");
+  l.spin = look.number("spin");
+  l.ground = look.flag("ground");
+  l.groundY = look.number("ground_y");
+  l.background = look.color("background");
+  look.finish();
+
+  Reader acc(c, tableAt(c, tree_, "accuracy", "accuracy"), "accuracy", findTable("accuracy")->keys);
+  scene.accuracy = {acc.text("measure"), acc.text("size_name"), acc.number("tolerance")};
+  acc.finish();
+
+  c.diagnostics.throwIfAny();
+  scene.keys = std::move(c.read);
+  return scene;
+}
+
+std::vector<Diagnostic> check(const fs::path& file, const fs::path& assets) {
+  try {
+    sim::Simulation sim;
+    SceneSource::read(file).build(sim, assets);
+    return {};
+  } catch (const SceneError& e) {
+    return e.errors();
+  }
+}
+
+}  // namespace opensim::scene
