@@ -1,6 +1,6 @@
 // The one list of demos, in the thesis's order (chapter 5). A thesis demo is either a scene
 // file in scenes/ (read by SceneDemo: the format is docs/scenes.md) or, for those not yet
-// converted, a C++ class (see charges.cpp); the program, the index page, the physics smoke
+// converted, a C++ class (see collision.cpp); the program, the index page, the physics smoke
 // test and the golden tests pick up whatever is listed here.
 #include <algorithm>
 #include <cstdlib>
@@ -12,7 +12,6 @@
 namespace opensim::demos {
 namespace fs = std::filesystem;
 
-DemoInfo chargesDemo();         // 5.1.1
 DemoInfo planetsDemo();         // 5.1.2
 DemoInfo collisionDemo();       // 5.1.4
 DemoInfo waterDemo();           // 5.2.1
@@ -48,7 +47,7 @@ DemoInfo scene(const char* name) { return sceneDemoInfo(locateScenes() / (std::s
 std::deque<DemoInfo>& demos() {
   static std::deque<DemoInfo> list = [] {
     std::deque<DemoInfo> d = {
-        chargesDemo(),
+        scene("charges"),  // 5.1.1
         planetsDemo(),
         scene("rope"),  // 5.1.3
         collisionDemo(),

@@ -93,9 +93,9 @@ DemoInfo sceneDemoInfo(const fs::path& file) {
     d.createFromSettings = [file = d.file](const std::vector<std::string>& settings,
                                            const Assets& assets) {
       try {
-        auto source = scene::SceneSource::read(file);
-        source.set(settings);
-        return std::make_unique<SceneDemo>(source, assets);
+        auto changed = scene::SceneSource::read(file);
+        changed.set(settings);
+        return std::make_unique<SceneDemo>(changed, assets);
       } catch (const scene::SceneError& e) {
         throw ParamError(e.what());
       }

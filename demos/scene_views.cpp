@@ -1,7 +1,8 @@
 // The views a scene's [look] may name: the generic orbit, and the named components for what
-// the format's generic pieces do not say (the rope's tube and support, thesis 5.1.3). Adding
+// the format's generic pieces do not say (the rope's tube and support, thesis 5.1.3; the charges' axis, 5.1.1). Adding
 // one: a function here, an entry in kViews, and its name in the schema's look.view choices.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "demos/drawing.h"
@@ -119,6 +120,39 @@ void ropeSwingView(const SceneDemo& demo, DrawContext& c) {
   drawParticleOverlays(r, demo.simulation(), c.overlays, 0.12f * reach);
 }
 
+// Where the inner pair of charges rests: 1/(10-x)^2 = 1/(2x)^2 + 1/(10+x)^2 (equal charges,
+// the fixed ones at -10 and 10), by bisection; the net force falls from +inf at 0 to -inf at 10.
+double chargesEquilibrium() {
+  double lo = 0.01, hi = 9.99;
+  for (int i = 0; i < 100; ++i) {
+    const double x = 0.5 * (lo + hi);
+    const double net = 1 / (4 * x * x) + 1 / ((10 + x) * (10 + x)) - 1 / ((10 - x) * (10 - x));
+    (net > 0 ? lo : hi) = x;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The charges (thesis 5.1.1): the x axis from a slow sway, the free inner pair glowing, the
+// fixed outer ones grey, ticks at the equilibrium the inner pair swings about.
+void chargesAxisView(const SceneDemo& demo, DrawContext& c) {
+  auto& r = c.renderer;
+  const float sway = 12 * std::sin(0.2f * float(demo.time()));  // a slow sway, from simulated time
+  r.beginFrame(render::Camera::orbit({0, 0, 0}, 25, sway, 14));
+  r.drawGround(-4, 40, 2);
+  const auto x = toFloat(demo.particles().positions());
+  r.drawSpheres({x.data() + 1, 2}, 0.7f, {1.0f, 0.85f, 0.3f, 1});  // free charges
+  r.drawSpheres({x.data(), 1}, 0.9f, {0.55f, 0.6f, 0.7f, 1});      // blocked
+  r.drawSpheres({x.data() + 3, 1}, 0.9f, {0.55f, 0.6f, 0.7f, 1});
+  r.drawLines(std::vector<render::Vec3f>{{-12, 0, 0}, {12, 0, 0}}, {0.5f, 0.5f, 0.55f, 0.6f}, 1);
+  static const float e = float(chargesEquilibrium());
+  r.drawLines(
+      std::vector<render::Vec3f>{{-e, -1.2f, 0}, {-e, 1.2f, 0}, {e, -1.2f, 0}, {e, 1.2f, 0}},
+      {0.45f, 0.9f, 0.55f, 0.8f}, 2);
+  const std::array<render::Color, 1> glow{render::Color(1.0f, 0.75f, 0.3f, 0.35f)};
+  r.drawSprites({x.data() + 1, 2}, glow, 3.2f, nullptr, render::Blend::Additive);
+  drawParticleOverlays(r, demo.simulation(), c.overlays, 4.0f);
+}
+
 struct NamedView {
   const char* name;
   View view;
@@ -126,6 +160,7 @@ struct NamedView {
 constexpr NamedView kViews[] = {
     {"orbit", orbitView},
     {"rope-swing", ropeSwingView},
+    {"charges-axis", chargesAxisView},
 };
 
 }  // namespace

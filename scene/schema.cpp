@@ -132,7 +132,7 @@ const std::vector<TableSpec>& tables() {
        {}},
       {"look", "how the scene is drawn",
        false,
-       {choiceOf("view", {"orbit", "rope-swing"},
+       {choiceOf("view", {"orbit", "rope-swing", "charges-axis"},
                  "the view: 'orbit' draws every set by its style under an orbiting camera; others are named components"),
         number("size", "100", 1e-9, kInf, "length", "the scene's size: framing, arrow lengths, the error measure"),
         keyOf("target", Type::Vec3, "[0, 0, 0]", "orbit: the point looked at"),

@@ -1,0 +1,87 @@
+// Prints ratios measured in one run (the machine is shared; absolute times are noise):
+//  1. loading scenes/rope.toml (read, validate, build) against rendering its first second
+//     (30 frames, 1280x720, 4 samples, as `opensim render rope` does);
+//  2. stepping the rope scene against the thesis listing built in C++ (the old RopeDemo's
+//     calls), in interleaved rounds, frames per second of each and their ratio.
+// Usage: opensim_scene_bench [rounds]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "demos/demo.h"
+#include "demos/frame_source.h"
+#include "demos/render_job.h"
+#include "render/context.h"
+#include "render/renderer.h"
+#include "sim/forces.h"
+#include "sim/simulation.h"
+
+namespace od = opensim::demos;
+namespace sim = opensim::sim;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+std::unique_ptr<sim::Simulation> ropeListing() {
+  auto s = std::make_unique<sim::Simulation>(sim::Integrator::VelocityVerlet);
+  auto& ps = s->particles();
+  for (int i = 0; i < 20; ++i) ps.add({0, 100, 10.0 * i}, {0, 0, 0}, 1.0);
+  sim::SpringList springs;
+  for (int i = 0; i + 1 < 20; ++i) springs.add(i, i + 1, 10, 20, 2);
+  ps.block(0);
+  s->forces().add<sim::SpringForce>(springs);
+  s->forces().add<sim::Weight>(Eigen::Vector3d(0, -9.0, 0));
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int rounds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  const od::Assets assets = od::Assets::locate();
+  const od::DemoInfo& rope = od::findDemo("rope");
+
+  // 1. Load against the first second of rendering.
+  double load = 1e30;
+  for (int k = 0; k < 20; ++k) {
+    const auto t = Clock::now();
+    auto demo = rope.make({}, assets);
+    load = std::min(load, seconds(t));
+  }
+  opensim::render::OffscreenContext context({1280, 720, 4});
+  opensim::render::Renderer renderer(context, od::locateShaders());
+  const od::Overlays overlays = od::Overlays::parse(rope.defaultOverlays);
+  od::DrawContext draw{renderer, overlays, assets, 1280, 720};
+  double firstSecond = 1e30;
+  for (int k = 0; k < 3; ++k) {
+    od::FrameSource source(rope, rope.make({}, assets), 30);
+    const auto t = Clock::now();
+    for (int f = 0; f < 30; ++f) source.render(f, draw);
+    firstSecond = std::min(firstSecond, seconds(t));
+  }
+  std::printf("rope: load %.3f ms, first second rendered %.1f ms: load = %.2f %% of it (must be < 5 %%)\n",
+              load * 1e3, firstSecond * 1e3, 100 * load / firstSecond);
+
+  // 2. Scene against listing, interleaved; 3000 frames a round (100 s of the rope).
+  constexpr int kFrames = 3000;
+  double sceneBest = 1e30, listingBest = 1e30;
+  for (int r = 0; r < rounds; ++r) {
+    auto demo = rope.make({}, assets);
+    auto t = Clock::now();
+    for (int f = 0; f < kFrames; ++f) demo->step(1.0 / 30);
+    sceneBest = std::min(sceneBest, seconds(t));
+    auto listing = ropeListing();
+    t = Clock::now();
+    for (int f = 0; f < kFrames; ++f) listing->step(1.0 / 30);
+    listingBest = std::min(listingBest, seconds(t));
+  }
+  std::printf("rope stepping: scene %.0f frames/s, C++ listing %.0f frames/s: listing/scene time "
+              "= %.3f (must be within 1.05; best of %d interleaved rounds)\n",
+              kFrames / sceneBest, kFrames / listingBest, sceneBest / listingBest, rounds);
+  return 0;
+}
