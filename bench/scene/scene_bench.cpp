@@ -1,8 +1,8 @@
 // Prints ratios measured in one run (the machine is shared; absolute times are noise):
 //  1. loading scenes/rope.toml (read, validate, build) against rendering its first second
 //     (30 frames, 1280x720, 4 samples, as `opensim render rope` does);
-//  2. stepping the rope scene against the thesis listing built in C++ (the old RopeDemo's
-//     calls), in interleaved rounds, frames per second of each and their ratio.
+//  2. stepping each converted scene against its thesis listing built in C++ (the calls of the
+//     C++ demo it replaced), in interleaved rounds, frames per second of each and their ratio.
 // Usage: opensim_scene_bench [rounds]
 #include <algorithm>
 #include <chrono>
@@ -39,6 +39,17 @@ std::unique_ptr<sim::Simulation> ropeListing() {
   return s;
 }
 
+// Thesis 5.1.1 as the old ChargesDemo built it.
+std::unique_ptr<sim::Simulation> chargesListing() {
+  auto s = std::make_unique<sim::Simulation>(sim::Integrator::VelocityVerlet);
+  auto& ps = s->particles();
+  for (double x : {-10.0, -5.0, 5.0, 10.0}) ps.add({x, 0, 0}, {0, 0, 0}, 1.0, 1.0);
+  ps.block(0);
+  ps.block(3);
+  s->forces().add<sim::PairwiseCoulomb>(200.0);
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -67,21 +78,28 @@ int main(int argc, char** argv) {
   std::printf("rope: load %.3f ms, first second rendered %.1f ms: load = %.2f %% of it (must be < 5 %%)\n",
               load * 1e3, firstSecond * 1e3, 100 * load / firstSecond);
 
-  // 2. Scene against listing, interleaved; 3000 frames a round (100 s of the rope).
-  constexpr int kFrames = 3000;
-  double sceneBest = 1e30, listingBest = 1e30;
-  for (int r = 0; r < rounds; ++r) {
-    auto demo = rope.make({}, assets);
-    auto t = Clock::now();
-    for (int f = 0; f < kFrames; ++f) demo->step(1.0 / 30);
-    sceneBest = std::min(sceneBest, seconds(t));
-    auto listing = ropeListing();
-    t = Clock::now();
-    for (int f = 0; f < kFrames; ++f) listing->step(1.0 / 30);
-    listingBest = std::min(listingBest, seconds(t));
+  // 2. Scene against listing, interleaved; 30000 frames a round (1000 s of simulated time).
+  constexpr int kFrames = 30000;
+  const struct {
+    const char* name;
+    std::unique_ptr<sim::Simulation> (*listing)();
+  } converted[] = {{"rope", ropeListing}, {"charges", chargesListing}};
+  for (const auto& c : converted) {
+    const od::DemoInfo& info = od::findDemo(c.name);
+    double sceneBest = 1e30, listingBest = 1e30;
+    for (int r = 0; r < rounds; ++r) {
+      auto demo = info.make({}, assets);
+      auto t = Clock::now();
+      for (int f = 0; f < kFrames; ++f) demo->step(1.0 / 30);
+      sceneBest = std::min(sceneBest, seconds(t));
+      auto listing = c.listing();
+      t = Clock::now();
+      for (int f = 0; f < kFrames; ++f) listing->step(1.0 / 30);
+      listingBest = std::min(listingBest, seconds(t));
+    }
+    std::printf("%s stepping: scene %.0f frames/s, C++ listing %.0f frames/s: scene/listing "
+                "time = %.3f (must be within 1.05; best of %d interleaved rounds)\n",
+                c.name, kFrames / sceneBest, kFrames / listingBest, sceneBest / listingBest, rounds);
   }
-  std::printf("rope stepping: scene %.0f frames/s, C++ listing %.0f frames/s: listing/scene time "
-              "= %.3f (must be within 1.05; best of %d interleaved rounds)\n",
-              kFrames / sceneBest, kFrames / listingBest, sceneBest / listingBest, rounds);
   return 0;
 }

@@ -1,5 +1,6 @@
 // A scene file builds the same simulation as the thesis's listing written in C++: the rope
-// (5.1.3) as the old RopeDemo built it, stepped alike, gives the same state bit for bit.
+// (5.1.3) and the charges (5.1.1) as the C++ demos they replaced built them, stepped alike,
+// give the same state bit for bit.
 #include <gtest/gtest.h>
 
 #include "demos/demo.h"
@@ -27,6 +28,23 @@ TEST(ThesisListing, RopeSceneIsTheListingBitForBit) {
   EXPECT_EQ(scene->simulation().particles().positions(), listing.particles().positions());
   EXPECT_EQ(scene->simulation().particles().velocities(), listing.particles().velocities());
   EXPECT_EQ(scene->simulation().stateHash(), listing.stateHash());
+}
+
+TEST(ThesisListing, ChargesSceneIsTheListingBitForBit) {
+  sim::Simulation listing(sim::Integrator::VelocityVerlet);
+  auto& ps = listing.particles();
+  for (double x : {-10.0, -5.0, 5.0, 10.0}) ps.add({x, 0, 0}, {0, 0, 0}, 1.0, 1.0);  // q = 1
+  ps.block(0);  // the outer charges are fixed
+  ps.block(3);
+  listing.forces().add<sim::PairwiseCoulomb>(200.0);  // Force::electric(ps, 200)
+
+  auto scene = findDemo("charges").make({}, Assets::locate());
+  for (int frame = 0; frame < 90; ++frame) {
+    listing.step(1.0 / 30);
+    scene->step(1.0 / 30);
+  }
+  EXPECT_EQ(scene->simulation().stateHash(), listing.stateHash());
+  EXPECT_NE(listing.particles().position(1).x(), -5.0);  // it moved
 }
 
 }  // namespace
