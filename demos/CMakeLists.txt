@@ -8,7 +8,7 @@ list(REMOVE_ITEM demo_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(opensim_demos ${demo_sources})
 add_library(opensim::demos ALIAS opensim_demos)
 target_include_directories(opensim_demos PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(opensim_demos PUBLIC opensim::render opensim::io opensim::analysis opensim::sim CLI11::CLI11
+target_link_libraries(opensim_demos PUBLIC opensim::render opensim::scenes opensim::io opensim::analysis opensim::sim CLI11::CLI11
                       PRIVATE $<BUILD_INTERFACE:opensim_warnings>)
 # The build tree's programs find the source's shaders and assets through this file (see
 # locateDataFolder); installed ones through share/opensim. No source path is compiled in.
@@ -24,7 +24,7 @@ target_link_libraries(opensim_demos PRIVATE ${CMARK_GFM} ${CMARK_GFM_EXTENSIONS}
 
 add_executable(opensim main.cpp)
 target_link_libraries(opensim PRIVATE opensim::demos opensim_version opensim_warnings)
-opensim_install_layer(opensim_demos demos LAYERS render io analysis sim FIND "find_dependency(CLI11)" "find_dependency(SQLite3)")
+opensim_install_layer(opensim_demos demos LAYERS render scenes io analysis sim FIND "find_dependency(CLI11)" "find_dependency(SQLite3)")
 if(OPENSIM_INSTALL)
   # The program and what it reads at run time: share/opensim/{shaders,assets,scenes,docs}.
   install(TARGETS opensim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT demos)

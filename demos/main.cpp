@@ -19,6 +19,7 @@
 #include "demos/render_job.h"
 #include "demos/runs_command.h"
 #include "render/interrupt.h"
+#include "demos/scene_commands.h"
 #include "demos/solver_choice.h"
 #include "opensim/version.h"
 #include "render/context.h"
@@ -30,7 +31,8 @@ namespace {
 void printList() {
   std::printf("%-16s %-8s %s\n", "DEMO", "THESIS", "DESCRIPTION");
   for (const auto& d : od::registry()) {
-    std::printf("%-16s %-8s %s\n", d.name.c_str(), d.section.c_str(), d.description.c_str());
+    std::printf("%-16s %-8s %s\n", d.name.c_str(), d.section.empty() ? "-" : d.section.c_str(),
+                d.description.c_str());
   }
 }
 
@@ -340,6 +342,7 @@ int main(int argc, char** argv) {
   });
 
   od::addCompareCommand(app, [&](int code) { exitCode = code; });
+  od::addSceneCommands(app, [&](int code) { exitCode = code; });
   od::addBenchCommand(app, [&](int code) { exitCode = code; });
   od::addRunsCommand(app, [&](int code) { exitCode = code; });
 
@@ -352,8 +355,11 @@ int main(int argc, char** argv) {
     }
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::fprintf(stderr, "opensim: unknown command '%s'; expected one of list, render, compare, "
-                 "bench (see opensim --help)\n", argv[1]);
+    std::string names;
+    for (const auto* command : app.get_subcommands([](const CLI::App*) { return true; }))
+      names += (names.empty() ? "" : ", ") + command->get_name();
+    std::fprintf(stderr, "opensim: unknown command '%s'; expected one of %s (see opensim --help)\n",
+                 argv[1], names.c_str());
     return 2;
   }
   app.parse_complete_callback([&] {

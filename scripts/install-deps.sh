@@ -19,7 +19,8 @@ packages=(
   libboost-dev                                    # odeint, the integrator peer
   openimageio-tools                               # idiff, the image-compare peer
   gnuplot-nox                                     # work-precision plots
-  clang clang-format libmuparser-dev libtomlplusplus-dev  # fuzz/ (libFuzzer), check-format.sh
+  clang clang-format                              # fuzz/ (libFuzzer), check-format.sh
+  libtomlplusplus-dev libmuparser-dev             # scene files (TOML) and their expressions
   pybind11-dev python3-dev python3-numpy          # the Python module (python/)
   python3-pytest jupyter-nbconvert python3-ipykernel python3-matplotlib  # its tests, notebooks
 )
