@@ -2,10 +2,10 @@
 #include "scene/kinds.h"
 
 #include <cmath>
-#include <random>
 
 #include "io/mesh_io.h"
 #include "scene/expression_force.h"
+#include "sim/random.h"
 #include "sim/forces.h"
 #include "sim/spring_system.h"
 #include "sim/voxel_grid.h"
@@ -30,13 +30,6 @@ const SetRange* Build::set(Reader& r, const std::string& key) const {
 }
 
 namespace {
-
-// Uniform in [0, 1) from the top 53 bits of a 64-bit Mersenne twister, the same on every
-// platform (std::uniform_real_distribution is not specified bit for bit).
-struct Uniform {
-  std::mt19937_64 bits;
-  double operator()() { return double(bits() >> 11) * 0x1.0p-53; }
-};
 
 // Adds `positions` as particles with the set's common per-particle keys; returns the range.
 void addSet(Reader& r, Build& b, const std::vector<Eigen::Vector3d>& positions,
@@ -101,7 +94,8 @@ void randomSet(Reader& r, Build& b) {
   const std::string shape = r.text("shape");
   const Eigen::Vector3d centre = r.vec3("centre"), half = r.vec3("size") / 2;
   const double radius = r.number("radius"), height = r.number("height");
-  Uniform u{std::mt19937_64(std::uint64_t(r.integer("seed")))};
+  sim::Random random(std::uint64_t(r.integer("seed")));  // the same points on every platform
+  const auto u = [&] { return random.uniform(); };
   std::vector<Eigen::Vector3d> x;
   while (int(x.size()) < n) {
     const Eigen::Vector3d c(2 * u() - 1, 2 * u() - 1, 2 * u() - 1);  // in the cube [-1, 1]^3
