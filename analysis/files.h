@@ -7,8 +7,8 @@
 #include <string>
 
 #include "analysis/cases.h"
-#include "base/output_file.h"
 #include "analysis/sweep.h"
+#include "base/output_file.h"
 
 namespace opensim::analysis {
 

@@ -77,9 +77,8 @@ sim::Simulation keplerScene(const KeplerOrbit& orbit, sim::Integrator method) {
 }
 
 sim::OdeRhs keplerRhs(double GM) {
-  return [GM](double, const Eigen::VectorXd& y, Eigen::VectorXd& dy) {
-    keplerDerivative(GM, y, dy);
-  };
+  return
+      [GM](double, const Eigen::VectorXd& y, Eigen::VectorXd& dy) { keplerDerivative(GM, y, dy); };
 }
 
 Eigen::VectorXd keplerOdeState(const PhasePoint& p) {

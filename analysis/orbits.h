@@ -2,8 +2,8 @@
 // restricted three-body problem, and Rutherford (Coulomb) scattering.
 #pragma once
 
-#include <cmath>
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 
 #include "sim/force.h"

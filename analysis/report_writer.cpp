@@ -84,8 +84,8 @@ std::string tunnellingCsv(const Report& r) {
   out << "target,method,shots,sign_flips,responses,min_step_over_distance,"
          "max_step_over_distance\n";
   for (const TunnellingRow& t : r.tunnelling)
-    out << targetName(t.target) << ',' << t.label << ','
-        << t.result.shots << ',' << t.result.signFlips << ',' << t.result.responses << ','
+    out << targetName(t.target) << ',' << t.label << ',' << t.result.shots << ','
+        << t.result.signFlips << ',' << t.result.responses << ','
         << number(t.result.minStepOverDistance, "%.4g") << ','
         << number(t.result.maxStepOverDistance, "%.4g") << '\n';
   return out.str();

@@ -12,7 +12,7 @@ enum class Target {
   Triangle,  // the thesis's (0, 60, -10), (20, 55, 40), (-20, 55, 40), restitution 0.4
   Plane,     // y = 0, restitution 0.8
   Box,       // the cube [-10, 10] x [-20, 0] x [-10, 10] as 12 triangles (MeshCollider), 0.8
-  Mesh,      // a bumpy 11 x 11 grid, y = 0.5 sin(x / 3) cos(z / 4) on [-20, 20]^2 (MeshCollider), 0.8
+  Mesh,  // a bumpy 11 x 11 grid, y = 0.5 sin(x / 3) cos(z / 4) on [-20, 20]^2 (MeshCollider), 0.8
 };
 constexpr Target kAllTargets[] = {Target::Triangle, Target::Plane, Target::Box, Target::Mesh};
 const char* targetName(Target target);

@@ -24,8 +24,8 @@ void checkReplaceable(const fs::path& target) {
     throw OutputError(target, "cannot look at the file to replace", errno);
   }
   if (!S_ISREG(st.st_mode)) {
-    const char* kind = S_ISDIR(st.st_mode)   ? "a folder"
-                       : S_ISLNK(st.st_mode) ? "a symbolic link"
+    const char* kind = S_ISDIR(st.st_mode)                          ? "a folder"
+                       : S_ISLNK(st.st_mode)                        ? "a symbolic link"
                        : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device"
                        : S_ISFIFO(st.st_mode)                       ? "a fifo"
                                                                     : "not a regular file";
@@ -52,8 +52,8 @@ OutputFile::OutputFile(fs::path target) : target_(std::move(target)) {
   for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
     temporary_ = folder / ("." + target_.filename().string() + ".partial-" + randomSuffix());
     fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-    if (fd_ < 0 && errno != EEXIST) throw OutputError(target_, "cannot create a file in " +
-                                                                   folder.string(), errno);
+    if (fd_ < 0 && errno != EEXIST)
+      throw OutputError(target_, "cannot create a file in " + folder.string(), errno);
   }
   if (fd_ < 0) throw OutputError(target_, "no free temporary name", EEXIST);
   struct stat st {};

@@ -53,7 +53,8 @@ int runDemoSolverBench(const DemoSolverArgs& args, std::ostream& out, std::ostre
     const Assets assets = Assets::locate();
     std::vector<SolverChoice> choices;
     for (const DemoInfo* d : demos) {
-      choices.push_back(chooseSolver(*d, assets, {d->accuracy.tolerance, 30, d->defaultSeconds, {}}));
+      choices.push_back(
+          chooseSolver(*d, assets, {d->accuracy.tolerance, 30, d->defaultSeconds, {}}));
       out << choiceText(choices.back()) << std::flush;
     }
     const std::string command = "opensim bench demos";

@@ -37,8 +37,8 @@ struct DemoSolverArgs {
 // tolerance and default length, prints the tables and writes demos.md and demos.csv.
 int runDemoSolverBench(const DemoSolverArgs& args, std::ostream& out, std::ostream& err);
 
-// Adds `bench accuracy` and `bench demos` to app (and `bench` itself unless another command added it). When
-// given, its callback runs the report and passes the exit code to setExit.
+// Adds `bench accuracy` and `bench demos` to app (and `bench` itself unless another command added
+// it). When given, its callback runs the report and passes the exit code to setExit.
 void addBenchCommand(CLI::App& app, std::function<void(int)> setExit);
 
 }  // namespace opensim::demos

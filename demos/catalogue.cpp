@@ -106,7 +106,9 @@ std::int64_t Catalogue::add(const RunRecord& r, const std::string& folder) {
   const std::string file = file_.string();
   exec("BEGIN IMMEDIATE");
   try {
-    Statement(db_, "UPDATE runs SET replaced = 1 WHERE folder = ?", file).bind(1, folder).step(file);
+    Statement(db_, "UPDATE runs SET replaced = 1 WHERE folder = ?", file)
+        .bind(1, folder)
+        .step(file);
     Statement run(db_,
                   "INSERT INTO runs (folder, scene, key, started, integrator, solver, width, "
                   "height, fps, frames, seconds, overlays, seed, wall_seconds, state_hash, "

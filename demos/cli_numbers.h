@@ -19,8 +19,9 @@ inline std::string shortNumber(double v) {
 
 // A finite number in [min, max] (integer: also whole); max may be infinity.
 inline CLI::Validator numberIn(double min, double max, bool integer = false) {
-  const std::string range = std::isinf(max) ? "at least " + shortNumber(min)
-                                             : "from " + shortNumber(min) + " to " + shortNumber(max);
+  const std::string range = std::isinf(max)
+                                ? "at least " + shortNumber(min)
+                                : "from " + shortNumber(min) + " to " + shortNumber(max);
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         double value = 0;
@@ -28,7 +29,8 @@ inline CLI::Validator numberIn(double min, double max, bool integer = false) {
         const auto [ptr, ec] = std::from_chars(text.data(), end, value);
         const std::string expected =
             std::string(integer ? "a whole number" : "a number") + " " + range;
-        if (ec == std::errc::result_out_of_range) return "'" + text + "' is out of range; expected " + expected;
+        if (ec == std::errc::result_out_of_range)
+          return "'" + text + "' is out of range; expected " + expected;
         if (ec != std::errc() || ptr != end || !std::isfinite(value))
           return "'" + text + "' is not a number; expected " + expected;
         if (integer && value != std::floor(value))

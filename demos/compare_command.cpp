@@ -1,10 +1,10 @@
 #include "demos/compare_command.h"
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <system_error>
 
 #include "demos/cli_numbers.h"

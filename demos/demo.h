@@ -17,7 +17,7 @@
 namespace opensim::sim {
 class ParticleSystem;
 class Simulation;
-}
+}  // namespace opensim::sim
 namespace opensim::render {
 class Renderer;
 }
@@ -82,7 +82,7 @@ class Demo {
 // one: the default integrator and step are the cheapest that keep this error under
 // `tolerance` over the demo's default length at 30 frames a second.
 struct ErrorMeasure {
-  std::string what;        // e.g. "max particle distance from the reference / 20"
+  std::string what;         // e.g. "max particle distance from the reference / 20"
   double tolerance = 1e-3;  // the tolerance the default solver meets
   // The run's error at the current frame. `reference` holds the particle positions of the
   // same demo at the same frame, stepped with RK4 at referenceSubsteps sub-steps a frame

@@ -1,7 +1,8 @@
+#include <unistd.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "demos/demo.h"
 
@@ -14,11 +15,16 @@ Overlays Overlays::parse(const std::string& list) {
   std::string item;
   while (std::getline(items, item, ',')) {
     if (item.empty() || item == "none") continue;
-    if (item == "velocities") o.velocities = true;
-    else if (item == "forces") o.forces = true;
-    else if (item == "springs") o.springs = true;
-    else if (item == "field") o.field = true;
-    else if (item == "all") o.velocities = o.forces = o.springs = o.field = true;
+    if (item == "velocities")
+      o.velocities = true;
+    else if (item == "forces")
+      o.forces = true;
+    else if (item == "springs")
+      o.springs = true;
+    else if (item == "field")
+      o.field = true;
+    else if (item == "all")
+      o.velocities = o.forces = o.springs = o.field = true;
     else
       throw ParamError("--show: unknown overlay '" + item +
                        "'; valid: velocities, forces, springs, field, all, none");

@@ -16,8 +16,7 @@ double largestSide(const Eigen::Matrix3Xd& x) {
   return x.cols() == 0 ? 0.0 : (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).maxCoeff();
 }
 
-ErrorMeasure deviationFromReference(const std::string& sizeName, SceneSize size,
-                                    double tolerance) {
+ErrorMeasure deviationFromReference(const std::string& sizeName, SceneSize size, double tolerance) {
   ErrorMeasure m;
   m.what = "max particle distance from the reference / " + sizeName;
   m.tolerance = tolerance;
@@ -33,7 +32,8 @@ ErrorMeasure deviationFromReference(const std::string& sizeName, SceneSize size,
 ErrorMeasure deviationFromReference(const std::string& sizeName, double size, double tolerance) {
   char name[128];
   std::snprintf(name, sizeof name, "%s (%g)", sizeName.c_str(), size);
-  return deviationFromReference(name, [size](const Demo&) { return size; }, tolerance);
+  return deviationFromReference(
+      name, [size](const Demo&) { return size; }, tolerance);
 }
 
 }  // namespace opensim::demos

@@ -98,7 +98,6 @@ class ExplosionDemo : public ParticleDemo {
   double cloudSize() const { return amplitude_ * std::min(every_, 4.0); }
 
  private:
-
   void explode() {
     auto& ps = sim_.particles();
     for (int i = 0; i < ps.size(); ++i) {

@@ -1,9 +1,10 @@
 #include "demos/export.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "base/output_file.h"
 #include "demos/params.h"
@@ -58,7 +59,8 @@ void writePly(std::ostream& out, const sim::ParticleSystem& p) {
     for (int k = 0; k < 3; ++k) row.push_back(float(p.positions()(k, i)));
     for (int k = 0; k < 3; ++k) row.push_back(float(p.velocities()(k, i)));
     for (const auto& a : kAttributes) row.push_back(float(a.value(p, i)));
-    out.write(reinterpret_cast<const char*>(row.data()), std::streamsize(row.size() * sizeof(float)));
+    out.write(reinterpret_cast<const char*>(row.data()),
+              std::streamsize(row.size() * sizeof(float)));
   }
 }
 

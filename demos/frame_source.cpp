@@ -42,8 +42,7 @@ void drawTitle(render::Renderer& r, const DemoInfo& info, const Demo& demo, int 
                const Overlays& overlays) {
   const TitleSizes size = titleSizes(height);
   const render::Color white(1, 1, 1, 0.95f), grey(0.8f, 0.85f, 0.9f, 0.85f);
-  r.drawText(size.margin, size.margin, info.heading(), size.title,
-             white);
+  r.drawText(size.margin, size.margin, info.heading(), size.title, white);
   r.drawText(size.margin, size.margin + int(size.title * 1.2f), timeAndSolver(demo), size.line,
              grey);
   // The legend of the overlays that are on, bottom left, each in its overlay's colour.

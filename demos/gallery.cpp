@@ -1,6 +1,7 @@
 #include "demos/gallery.h"
 
 #include <cmark-gfm/cmark-gfm-extension_api.h>  // includes cmark-gfm.h
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -9,7 +10,6 @@
 #include <map>
 #include <regex>
 #include <sstream>
-#include <unistd.h>
 
 #include "base/output_file.h"
 #include "demos/catalogue.h"
@@ -31,12 +31,23 @@ std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -61,7 +72,8 @@ std::string markdownToHtml(const std::string& markdown) {
   }
   cmark_parser_feed(parser, markdown.data(), markdown.size());
   cmark_node* doc = cmark_parser_finish(parser);
-  char* html = cmark_render_html(doc, CMARK_OPT_DEFAULT, cmark_parser_get_syntax_extensions(parser));
+  char* html =
+      cmark_render_html(doc, CMARK_OPT_DEFAULT, cmark_parser_get_syntax_extensions(parser));
   std::string out = html ? html : "";
   std::free(html);
   cmark_node_free(doc);
@@ -134,7 +146,8 @@ std::string notesToHtml(const std::string& markdown) {
       for (std::string line; std::getline(lines, line);) {
         if (!line.empty()) tex += (tex.empty() ? "" : " \\\\ ") + equationTex(line);
       }
-      out += "<div class=\"math display\">\\begin{gathered}" + escape(tex) + "\\end{gathered}</div>";
+      out +=
+          "<div class=\"math display\">\\begin{gathered}" + escape(tex) + "\\end{gathered}</div>";
     } else {
       out += (*it)[0].str();
     }
@@ -211,14 +224,16 @@ std::string runHtml(const RunRecord& r, const std::string& folder, const fs::pat
          "\"><figcaption>" + caption + "</figcaption></figure>";
   }
   h += "</div>\n<table class=\"params\"><tr><th>parameter</th><th>value</th></tr>";
-  for (const auto& [k, v] : r.parameters) h += "<tr><td>" + escape(k) + "</td><td>" + escape(v) + "</td></tr>";
+  for (const auto& [k, v] : r.parameters)
+    h += "<tr><td>" + escape(k) + "</td><td>" + escape(v) + "</td></tr>";
   h += "</table>\n<pre class=\"command\">" + escape(r.command()) + "</pre>\n<p class=\"files\">";
   size_t exported = 0;
   for (const auto& o : r.outputs) {
     const auto ext = fs::path(o.name).extension();
     const std::string stem = fs::path(o.name).stem().string();
     const bool perFrame = stem.size() > 5 && std::all_of(stem.end() - 5, stem.end(), ::isdigit);
-    if ((ext == ".csv" || ext == ".ply") && perFrame) ++exported;  // --export, one a frame
+    if ((ext == ".csv" || ext == ".ply") && perFrame)
+      ++exported;  // --export, one a frame
     else if (ext != ".png" && ext != ".mp4")
       h += "<a href=\"" + escape(folder + "/" + o.name) + "\">" + escape(o.name) + "</a> ";
   }

@@ -4,25 +4,24 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "demos/accuracy_command.h"
 #include "demos/cli_numbers.h"
 #include "demos/compare_command.h"
 #include "demos/demo.h"
 #include "demos/gallery.h"
-#include "demos/progress.h"
 #include "demos/plots.h"
+#include "demos/progress.h"
 #include "demos/render_job.h"
 #include "demos/runs_command.h"
-#include "render/interrupt.h"
 #include "demos/scene_commands.h"
 #include "demos/solver_choice.h"
 #include "opensim/version.h"
 #include "render/context.h"
+#include "render/interrupt.h"
 
 namespace od = opensim::demos;
 
@@ -45,11 +44,11 @@ void printParams(const std::string& name) {
     std::printf("%-14s %-10s %-32s %s\n", p.key.c_str(), p.defaultText().c_str(),
                 p.rangeText().c_str(), p.help.c_str());
   }
-  std::printf("\nThe default integrator and dt are the cheapest that keep %s under %g\n"
-              "(docs/accuracy/demos.md); --tolerance X picks them for another error, e.g. a\n"
-              "looser, cheaper one:\n  opensim render %s --tolerance %g\n",
-              d.accuracy.what.c_str(), d.accuracy.tolerance, d.name.c_str(),
-              d.accuracy.tolerance * 10);
+  std::printf(
+      "\nThe default integrator and dt are the cheapest that keep %s under %g\n"
+      "(docs/accuracy/demos.md); --tolerance X picks them for another error, e.g. a\n"
+      "looser, cheaper one:\n  opensim render %s --tolerance %g\n",
+      d.accuracy.what.c_str(), d.accuracy.tolerance, d.name.c_str(), d.accuracy.tolerance * 10);
   std::printf("\nChange any with --set key=value, e.g.\n  opensim render %s --set %s=%s\n",
               d.name.c_str(), d.params.empty() ? "key" : d.params.front().key.c_str(),
               d.params.empty() ? "value" : d.params.front().defaultText().c_str());
@@ -98,8 +97,7 @@ std::vector<double> parseTimes(const std::string& list) {
       if (used != item.size() || !std::isfinite(times.back()) || times.back() < 0)
         throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw od::ParamError("--stills: '" + item +
-                           "' is not a time in seconds >= 0 (e.g. 0,2.5,8)");
+      throw od::ParamError("--stills: '" + item + "' is not a time in seconds >= 0 (e.g. 0,2.5,8)");
     }
   }
   return times;
@@ -170,8 +168,10 @@ void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOpti
     const double tolerance = given->second;
     const double seconds = options.seconds.value_or(d->defaultSeconds);
     if (od::verbosity() != od::Verbosity::Quiet)
-      std::fprintf(stderr, "opensim: %s: trying each integrator at 1 to 64 sub-steps a frame "
-                   "for --tolerance %g ...\n", d->name.c_str(), tolerance);
+      std::fprintf(stderr,
+                   "opensim: %s: trying each integrator at 1 to 64 sub-steps a frame "
+                   "for --tolerance %g ...\n",
+                   d->name.c_str(), tolerance);
     const auto choice = od::chooseSolver(
         *d, assets, {tolerance, options.fps, seconds, od::settingsFor(*d, options.settings)});
     std::printf("%s", od::choiceText(choice).c_str());
@@ -181,14 +181,13 @@ void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOpti
     } else {
       char tol[32];
       std::snprintf(tol, sizeof tol, "%g", tolerance);
-      missed += "\n  " + d->name + " at " + tol + " (" + d->accuracy.what +
-                "): " + closestMiss(choice);
+      missed +=
+          "\n  " + d->name + " at " + tol + " (" + d->accuracy.what + "): " + closestMiss(choice);
     }
   }
   if (!missed.empty()) {
     throw od::ParamError("--tolerance: no integrator within 64 sub-steps a frame meets it for" +
-                         missed +
-                         "\nTry a larger tolerance, or leave these demos out");
+                         missed + "\nTry a larger tolerance, or leave these demos out");
   }
 }
 
@@ -221,7 +220,7 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
                                "'s video (" + od::shortNumber(length) + " s)");
     }
   }
-  od::PlotRecorder{options.plots};               // throws naming an unknown plot
+  od::PlotRecorder{options.plots};  // throws naming an unknown plot
   if (!tolerance.empty()) chooseSolvers(demos, options, tolerance);
   const auto results = od::renderDemos(demos, options);
   od::writeGallery(options.out);
@@ -305,11 +304,13 @@ int main(int argc, char** argv) {
   render->add_option("--height", options.height, "Frame height (even for a video)")
       ->capture_default_str()
       ->check(od::numberIn(16, 8192, true));
-  render->add_option("--fps", options.fps, "Frames per second")->capture_default_str()
+  render->add_option("--fps", options.fps, "Frames per second")
+      ->capture_default_str()
       ->check(od::numberIn(1, 240, true));
   render->add_option("--seconds", seconds, "Length of each video (default: the demo's own)")
       ->check(od::numberIn(0.001, 3600.0));
-  render->add_option("--samples", options.samples, "MSAA samples")->capture_default_str()
+  render->add_option("--samples", options.samples, "MSAA samples")
+      ->capture_default_str()
       ->check(od::numberIn(1, 16, true));
   // One value per occurrence (repeat the option), so `--set ks=1 rope` leaves rope a demo name.
   render->add_option("--set", options.settings, "Demo parameter, key=value (repeatable)")
@@ -325,13 +326,17 @@ int main(int argc, char** argv) {
   render->add_option("--plot", options.plots, "Per-frame series to CSV and the catalogue: energy");
   render->add_option("--shaders", options.shaders, "Shader folder (default: located)");
   std::string gl = "auto";
-  render->add_option("--gl", gl, "GL context: auto (the first that works: see --version), "
-                                 "egl or osmesa")->capture_default_str();
+  render
+      ->add_option("--gl", gl,
+                   "GL context: auto (the first that works: see --version), "
+                   "egl or osmesa")
+      ->capture_default_str();
   std::vector<std::string> tolerance;  // checked by parseTolerance: a bad value is named
-  render->add_option("--tolerance", tolerance,
-                     "Choose each demo's integrator and sub-steps: the cheapest whose error "
-                     "(the demo's own measure, see opensim list --params NAME) stays under X; "
-                     "X for every demo, or NAME=X for one (repeatable)")
+  render
+      ->add_option("--tolerance", tolerance,
+                   "Choose each demo's integrator and sub-steps: the cheapest whose error "
+                   "(the demo's own measure, see opensim list --params NAME) stays under X; "
+                   "X for every demo, or NAME=X for one (repeatable)")
       ->allow_extra_args(false)
       ->take_all();
   render->callback([&] {
@@ -363,8 +368,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   app.parse_complete_callback([&] {
-    od::setVerbosity(quiet ? od::Verbosity::Quiet
-                           : verbose ? od::Verbosity::Verbose : od::Verbosity::Normal);
+    od::setVerbosity(quiet     ? od::Verbosity::Quiet
+                     : verbose ? od::Verbosity::Verbose
+                               : od::Verbosity::Normal);
   });
   try {
     app.parse(argc, argv);

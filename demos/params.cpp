@@ -55,8 +55,13 @@ ParamSpec real(std::string key, double defaultValue, double min, double max, std
 }
 
 ParamSpec integer(std::string key, int defaultValue, int min, int max, std::string help) {
-  return {std::move(key), std::move(help), ParamSpec::Kind::Integer, double(defaultValue),
-          double(min),    double(max),     {}};
+  return {std::move(key),
+          std::move(help),
+          ParamSpec::Kind::Integer,
+          double(defaultValue),
+          double(min),
+          double(max),
+          {}};
 }
 
 ParamSpec choice(std::string key, std::vector<std::string> choices, std::string help) {
@@ -84,13 +89,13 @@ Params Params::resolve(const std::string& demo, const std::vector<ParamSpec>& sp
     if (spec == specs.end()) {
       std::vector<std::string> keys;
       for (const auto& s : specs) keys.push_back(s.key);
-      throw ParamError(demo + ": unknown parameter '" + key + "'; valid parameters: " +
-                       join(keys, ", "));
+      throw ParamError(demo + ": unknown parameter '" + key +
+                       "'; valid parameters: " + join(keys, ", "));
     }
     if (spec->kind == ParamSpec::Kind::Choice) {
       if (std::find(spec->choices.begin(), spec->choices.end(), value) == spec->choices.end()) {
-        throw ParamError(demo + ": parameter '" + key + "': '" + value + "' is not valid; expected " +
-                         spec->rangeText());
+        throw ParamError(demo + ": parameter '" + key + "': '" + value +
+                         "' is not valid; expected " + spec->rangeText());
       }
       p.texts_[key] = value;
     } else {
@@ -106,7 +111,9 @@ double Params::real(const std::string& key) const {
   return it->second;
 }
 
-int Params::integer(const std::string& key) const { return static_cast<int>(real(key)); }
+int Params::integer(const std::string& key) const {
+  return static_cast<int>(real(key));
+}
 
 const std::string& Params::text(const std::string& key) const {
   auto it = texts_.find(key);

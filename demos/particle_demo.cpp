@@ -81,9 +81,9 @@ void ParticleDemo::checkState(double dt) const {
     ++bad;
   std::ostringstream msg;
   msg << "the simulation diverged at t = " << sim_.time() << " s (step dt = " << dt
-      << "): particle " << bad << " has position (" << x.col(bad).transpose()
-      << ") and velocity (" << v.col(bad).transpose() << "), beyond float range, under "
-      << solverLabel() << "; parameters: " << parameters_
+      << "): particle " << bad << " has position (" << x.col(bad).transpose() << ") and velocity ("
+      << v.col(bad).transpose() << "), beyond float range, under " << solverLabel()
+      << "; parameters: " << parameters_
       << "; try a smaller dt or another integrator (implicit-euler is stable at any step)";
   throw DivergenceError(msg.str());
 }

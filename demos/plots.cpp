@@ -17,7 +17,8 @@ struct PlotKind {
   std::vector<double> (*values)(const sim::Simulation&);
 };
 const PlotKind kPlots[] = {
-    {"energy", {"kinetic", "potential", "total"},
+    {"energy",
+     {"kinetic", "potential", "total"},
      [](const sim::Simulation& s) {
        const double k = s.kineticEnergy(), u = s.potentialEnergy();
        return std::vector<double>{k, u, k + u};

@@ -13,7 +13,7 @@
 namespace opensim::demos {
 
 struct Series {
-  std::string name;                             // e.g. "energy_total"
+  std::string name;                               // e.g. "energy_total"
   std::vector<std::pair<double, double>> values;  // (time, value) a frame
 };
 

@@ -1,8 +1,9 @@
 #include "demos/progress.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdlib>
-#include <unistd.h>
 
 namespace opensim::demos {
 using Clock = std::chrono::steady_clock;
@@ -44,7 +45,9 @@ void Progress::update(int framesDone) {
   draw(framesDone, false);
 }
 
-void Progress::finish() { draw(total_, true); }
+void Progress::finish() {
+  draw(total_, true);
+}
 
 void Progress::draw(int done, bool final) {
   if (verbosity() == Verbosity::Quiet) return;
@@ -55,10 +58,9 @@ void Progress::draw(int done, bool final) {
   if (terminal_) {
     constexpr int kWidth = 30;
     const int filled = done * kWidth / total_;
-    std::fprintf(stream_, "\r\033[K%-16s [%s%s] %4d/%d frames %6.1f fps  %s %4.0fs",
-                 label_.c_str(), std::string(filled, '#').c_str(),
-                 std::string(kWidth - filled, '.').c_str(), done, total_, rate,
-                 final ? "took" : "left", final ? elapsed : left);
+    std::fprintf(stream_, "\r\033[K%-16s [%s%s] %4d/%d frames %6.1f fps  %s %4.0fs", label_.c_str(),
+                 std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(), done,
+                 total_, rate, final ? "took" : "left", final ? elapsed : left);
     if (final) std::fputc('\n', stream_);
   } else {
     lastReportedDecile_ = done * 10 / total_;

@@ -42,7 +42,9 @@ void appendFolder(std::deque<DemoInfo>& list, const fs::path& folder) {
     if (!byFile(list, f)) list.push_back(sceneDemoInfo(f));
 }
 
-DemoInfo scene(const char* name) { return sceneDemoInfo(locateScenes() / (std::string(name) + ".toml")); }
+DemoInfo scene(const char* name) {
+  return sceneDemoInfo(locateScenes() / (std::string(name) + ".toml"));
+}
 
 std::deque<DemoInfo>& demos() {
   static std::deque<DemoInfo> list = [] {
@@ -50,13 +52,8 @@ std::deque<DemoInfo>& demos() {
         scene("charges"),  // 5.1.1
         planetsDemo(),
         scene("rope"),  // 5.1.3
-        collisionDemo(),
-        waterDemo(),
-        fireballDemo(),
-        explosionDemo(),
-        fireworksDemo(),
-        clothDemo(),
-        reconstructionDemo(),
+        collisionDemo(),  waterDemo(), fireballDemo(),       explosionDemo(),
+        fireworksDemo(),  clothDemo(), reconstructionDemo(),
     };
     // $OPENSIM_SCENES: folders of the user's scenes, separated by ':'.
     if (const char* env = std::getenv("OPENSIM_SCENES"); env && *env) {
@@ -72,9 +69,13 @@ std::deque<DemoInfo>& demos() {
 
 }  // namespace
 
-const std::deque<DemoInfo>& registry() { return demos(); }
+const std::deque<DemoInfo>& registry() {
+  return demos();
+}
 
-void addSceneFolder(const fs::path& folder) { appendFolder(demos(), folder); }
+void addSceneFolder(const fs::path& folder) {
+  appendFolder(demos(), folder);
+}
 
 const DemoInfo& findDemo(const std::string& name) {
   if (name.ends_with(".toml")) {

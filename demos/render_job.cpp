@@ -13,11 +13,11 @@
 #include "demos/progress.h"
 #include "demos/run_record.h"
 #include "render/context.h"
+#include "render/image/image.h"
+#include "render/image/png_text.h"
 #include "render/interrupt.h"
 #include "render/mp4_writer.h"
 #include "render/renderer.h"
-#include "render/image/image.h"
-#include "render/image/png_text.h"
 
 namespace opensim::demos {
 namespace fs = std::filesystem;
@@ -135,7 +135,8 @@ bool declares(const DemoInfo& demo, const std::string& key) {
 
 }  // namespace
 
-std::vector<std::string> settingsFor(const DemoInfo& demo, const std::vector<std::string>& settings) {
+std::vector<std::string> settingsFor(const DemoInfo& demo,
+                                     const std::vector<std::string>& settings) {
   std::vector<std::string> mine;
   for (const auto& s : settings) {
     if (declares(demo, keyOf(s))) mine.push_back(s);
@@ -170,8 +171,7 @@ std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
   render::ContextOptions contextOptions{options.width, options.height, options.samples};
   contextOptions.backend = options.gl;
   render::OffscreenContext context(contextOptions);
-  render::Renderer renderer(context,
-                            options.shaders.empty() ? locateShaders() : options.shaders);
+  render::Renderer renderer(context, options.shaders.empty() ? locateShaders() : options.shaders);
   const Overlays none;
   // Before any file is written: load every texture (a demo may draw one only late in its
   // timeline), build every demo and draw its first frame, so a bad parameter, a missing or
@@ -211,8 +211,8 @@ std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
     } catch (const render::Interrupted& e) {
       std::fprintf(stderr, "\nopensim: render: %s: %s; the previous files are kept\n",
                    info->name.c_str(), e.what());
-      results.push_back(previousResult(*info, options, std::string(e.what()) +
-                                                           ": showing the previous render"));
+      results.push_back(
+          previousResult(*info, options, std::string(e.what()) + ": showing the previous render"));
     } catch (const std::exception& e) {
       results.push_back(DemoResult{info->name, 0, 0, {}, {}, e.what(), {}});
       std::fprintf(stderr, "\nopensim: render: %s: %s\n", info->name.c_str(), e.what());

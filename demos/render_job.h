@@ -15,17 +15,17 @@ namespace opensim::demos {
 struct RenderOptions {
   std::filesystem::path out = "renders";
   int width = 1280, height = 720, fps = 30, samples = 4;
-  std::optional<double> seconds;     // default: the demo's own
+  std::optional<double> seconds;      // default: the demo's own
   std::vector<std::string> settings;  // --set key=value
   // Per demo, appended to its --set values: the solver --tolerance chose.
   std::map<std::string, std::vector<std::string>> demoSettings;
-  std::optional<Overlays> overlays;  // default: the demo's own
+  std::optional<Overlays> overlays;               // default: the demo's own
   std::optional<std::vector<double>> stillTimes;  // default: the demo's own
   bool everyFrame = false;                        // a PNG for every frame
   bool video = true;
-  std::string exportFormat;  // --export: "", csv or ply (demos/export.h)
-  std::string plots;         // --plot: e.g. "energy" (demos/plots.h)
-  std::filesystem::path shaders;  // default: located like the assets
+  std::string exportFormat;                        // --export: "", csv or ply (demos/export.h)
+  std::string plots;                               // --plot: e.g. "energy" (demos/plots.h)
+  std::filesystem::path shaders;                   // default: located like the assets
   render::GlBackend gl = render::GlBackend::Auto;  // --gl
 };
 
@@ -35,14 +35,15 @@ struct DemoResult {
   double wallSeconds = 0;
   std::filesystem::path video;
   std::vector<std::filesystem::path> stills;
-  std::string error;     // empty on success
-  std::string previous;  // not rendered in this run (why): files of an earlier render
+  std::string error;             // empty on success
+  std::string previous;          // not rendered in this run (why): files of an earlier render
   std::filesystem::path folder;  // the run's folder, with run.json
 };
 
 // The --set assignments that apply to `demo`: those whose key it declares. Throws ParamError
 // for a key no demo in `demos` declares, or a value out of its range, before anything runs.
-std::vector<std::string> settingsFor(const DemoInfo& demo, const std::vector<std::string>& settings);
+std::vector<std::string> settingsFor(const DemoInfo& demo,
+                                     const std::vector<std::string>& settings);
 void checkSettings(const std::vector<const DemoInfo*>& demos,
                    const std::vector<std::string>& settings);
 
@@ -54,7 +55,6 @@ void checkSettings(const std::vector<const DemoInfo*>& demos,
 // keeps them. Returns one result per demo; render::interruptSignal() tells the caller.
 std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
                                     const RenderOptions& options);
-
 
 // The shaders folder: locateDataFolder("shaders", "OPENSIM_SHADERS", "mesh.vert").
 std::filesystem::path locateShaders();

@@ -1,21 +1,21 @@
 #include "demos/run_record.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
-#include <set>
-#include <fcntl.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
-#include <unistd.h>
 
 #include "base/output_file.h"
 #include "demos/frame_source.h"
 #include "demos/particle_demo.h"
 #include "opensim/version.h"
 #include "sim/simulation.h"
-
 
 namespace opensim::demos {
 namespace fs = std::filesystem;
@@ -41,7 +41,8 @@ std::vector<std::pair<std::string, std::string>> identity(const RunRecord& r) {
                        {"seconds", number(r.seconds)},
                        {"overlays", r.overlays}});
   std::string stills;
-  for (const auto& [frame, t] : r.stills) stills += (stills.empty() ? "" : ",") + std::to_string(frame);
+  for (const auto& [frame, t] : r.stills)
+    stills += (stills.empty() ? "" : ",") + std::to_string(frame);
   id.emplace_back("still_frames", stills);
   return id;
 }
@@ -51,8 +52,10 @@ std::vector<std::pair<std::string, std::string>> identity(const RunRecord& r) {
 namespace {
 std::string overlayNames(const Overlays& o) {
   std::string names;
-  const std::pair<bool, const char*> all[] = {
-      {o.velocities, "velocities"}, {o.forces, "forces"}, {o.springs, "springs"}, {o.field, "field"}};
+  const std::pair<bool, const char*> all[] = {{o.velocities, "velocities"},
+                                              {o.forces, "forces"},
+                                              {o.springs, "springs"},
+                                              {o.field, "field"}};
   for (const auto& [on, name] : all) {
     if (on) names += (names.empty() ? "" : ",") + std::string(name);
   }
@@ -82,7 +85,8 @@ RunRecord describeRun(const DemoInfo& info, const std::vector<std::string>& sett
   r.frames = frameCount(r.seconds, r.fps);
   r.overlays = overlayNames(opt.overlays.value_or(Overlays::parse(info.defaultOverlays)));
   std::set<int> stills;
-  for (double t : opt.stillTimes.value_or(info.stillTimes)) stills.insert(frameAt(t, r.fps, r.frames));
+  for (double t : opt.stillTimes.value_or(info.stillTimes))
+    stills.insert(frameAt(t, r.fps, r.frames));
   if (opt.everyFrame) {
     for (int f = 0; f < r.frames; ++f) stills.insert(f);
   }
@@ -109,8 +113,12 @@ void finishRecord(RunRecord& r, const Demo& demo, const fs::path& folder, double
   for (const auto& f : files) r.outputs.push_back({f.filename().string(), fs::file_size(f)});
 }
 
-std::string programVersion() { return OPENSIM_VERSION; }
-std::string sourceCommit() { return OPENSIM_COMMIT; }
+std::string programVersion() {
+  return OPENSIM_VERSION;
+}
+std::string sourceCommit() {
+  return OPENSIM_COMMIT;
+}
 
 std::string RunRecord::parameterText() const {
   std::string text;
@@ -160,11 +168,19 @@ std::string RunRecord::toJson() const {
       {"program", {{"version", programVersion()}, {"commit", sourceCommit()}}},
       {"solver", {{"integrator", integrator}, {"description", solver}, {"frames", frames}}},
       {"seed", seed ? json(*seed) : json(nullptr)},
-      {"video", {{"width", width}, {"height", height}, {"fps", fps}, {"samples", samples},
-                 {"seconds", seconds}, {"overlays", overlays}}},
+      {"video",
+       {{"width", width},
+        {"height", height},
+        {"fps", fps},
+        {"samples", samples},
+        {"seconds", seconds},
+        {"overlays", overlays}}},
       {"started", started},
-      {"timings", {{"wall_seconds", wallSeconds}, {"simulate_seconds", simulateSeconds},
-                   {"draw_seconds", drawSeconds}, {"encode_seconds", encodeSeconds}}},
+      {"timings",
+       {{"wall_seconds", wallSeconds},
+        {"simulate_seconds", simulateSeconds},
+        {"draw_seconds", drawSeconds},
+        {"encode_seconds", encodeSeconds}}},
       {"state_hash", hash},
       {"key", key()},
       {"command", command()},
@@ -253,7 +269,8 @@ void RunFolder::moveTo(const fs::path& target) {
 void RunFolder::commit() {
   moveTo(final());
   // <root>/<scene> -> the newest run, replaced atomically (a symlink renamed over the old one).
-  const fs::path link = root_ / scene_, tmp = root_ / ("." + scene_ + ".link-" + std::to_string(::getpid()));
+  const fs::path link = root_ / scene_,
+                 tmp = root_ / ("." + scene_ + ".link-" + std::to_string(::getpid()));
   std::error_code ec;
   if (fs::exists(link, ec) && !fs::is_symlink(link, ec)) return;  // a folder from an older layout
   fs::remove(tmp, ec);

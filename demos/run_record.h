@@ -28,7 +28,7 @@ struct RunRecord {
   std::vector<std::string> settings;                            // the --set values given
   int width = 0, height = 0, fps = 0, samples = 0, frames = 0;
   double seconds = 0;
-  std::string overlays;  // e.g. "velocities,springs"
+  std::string overlays;            // e.g. "velocities,springs"
   std::string integrator, solver;  // the integrator parameter; the overlay's solver line
   std::optional<long long> seed;
   std::string started;  // UTC, ISO 8601

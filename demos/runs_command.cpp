@@ -21,7 +21,8 @@ void printTable(const QueryResult& r) {
   std::vector<size_t> width(r.columns.size());
   for (size_t c = 0; c < r.columns.size(); ++c) {
     width[c] = r.columns[c].size();
-    for (const auto& row : r.rows) width[c] = std::max(width[c], std::min<size_t>(row[c].size(), 60));
+    for (const auto& row : r.rows)
+      width[c] = std::max(width[c], std::min<size_t>(row[c].size(), 60));
   }
   auto line = [&](const std::vector<std::string>& cells) {
     for (size_t c = 0; c < cells.size(); ++c) {
@@ -59,8 +60,8 @@ int runRuns(const RunsArgs& a) {
         !a.sql.empty() ? a.sql
                        : "SELECT id, scene, folder, integrator, width || 'x' || height AS size, "
                          "frames, round(wall_seconds, 2) AS seconds, started FROM runs "
-                         "WHERE replaced = 0" + (a.where.empty() ? "" : " AND (" + a.where + ")") +
-                             " ORDER BY id";
+                         "WHERE replaced = 0" +
+                             (a.where.empty() ? "" : " AND (" + a.where + ")") + " ORDER BY id";
     const QueryResult r = catalogue.query(sql);
     a.json ? printJson(r) : printTable(r);
     return 0;
@@ -75,8 +76,9 @@ int runRuns(const RunsArgs& a) {
 void addRunsCommand(CLI::App& app, std::function<void(int)> setExit) {
   auto args = std::make_shared<RunsArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "runs", "List or query the catalogue of runs (ROOT/runs.sqlite: tables runs, parameters, "
-              "series)");
+      "runs",
+      "List or query the catalogue of runs (ROOT/runs.sqlite: tables runs, parameters, "
+      "series)");
   cmd->add_option("--out", args->root, "Output root the runs were rendered into")
       ->capture_default_str();
   cmd->add_option("--where", args->where,

@@ -1,15 +1,16 @@
 #include "demos/scene_commands.h"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "demos/demo.h"
 #include "demos/scene_demo.h"
-#include "scene/schema.h"
 #include "scene/scene.h"
+#include "scene/schema.h"
 
 namespace opensim::demos {
 namespace fs = std::filesystem;
@@ -18,7 +19,8 @@ namespace {
 
 // A first effect: balls dropped from a random cloud onto the ground, under a wind written as
 // an expression. Every key is documented in docs/scenes.md.
-constexpr const char* kTemplate = R"TOML(# %s: a scene of OpenSIM (reference: docs/scenes.md, tutorial: docs/scene-tutorial.md).
+constexpr const char* kTemplate =
+    R"TOML(# %s: a scene of OpenSIM (reference: docs/scenes.md, tutorial: docs/scene-tutorial.md).
 # Check it:   opensim check %s.toml
 # Render it:  opensim render %s.toml --width 640 --height 360
 title = "%s"
@@ -147,7 +149,8 @@ void addSceneCommands(CLI::App& app, std::function<void(int)> setExit) {
   make->callback([setExit] {
     const fs::path file = name.ends_with(".toml") ? fs::path(name) : fs::path(name + ".toml");
     std::error_code ec;
-    if (fs::exists(file, ec)) throw ParamError("new: " + file.string() + " exists; not overwritten");
+    if (fs::exists(file, ec))
+      throw ParamError("new: " + file.string() + " exists; not overwritten");
     writeAtomic(file, newSceneText(file.stem().string(), from));
     std::printf("wrote %s\ncheck it:  opensim check %s\nrender it: opensim render %s\n",
                 file.c_str(), file.c_str(), file.c_str());
@@ -167,7 +170,8 @@ void addSceneCommands(CLI::App& app, std::function<void(int)> setExit) {
   // --scenes DIR on list and render: the scene files of DIR join the registry.
   for (const char* command : {"list", "render"}) {
     if (auto* sub = app.get_subcommand(command)) {
-      sub->add_option("--scenes", "Also the scene files (*.toml) in this folder (or $OPENSIM_SCENES)")
+      sub->add_option("--scenes",
+                      "Also the scene files (*.toml) in this folder (or $OPENSIM_SCENES)")
           ->each([](const std::string& dir) { addSceneFolder(dir); });
     }
   }

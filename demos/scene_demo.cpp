@@ -5,7 +5,6 @@
 
 #include "demos/error_measures.h"
 
-
 namespace opensim::demos {
 namespace fs = std::filesystem;
 
@@ -16,7 +15,9 @@ Params startingSolver() {
   return Params::resolve("scene", {integratorParam(sim::Integrator::RK4), stepParam(1.0 / 30)}, {});
 }
 
-int toInt(double v) { return int(std::clamp(v, double(INT_MIN), double(INT_MAX))); }
+int toInt(double v) {
+  return int(std::clamp(v, double(INT_MIN), double(INT_MAX)));
+}
 
 // What `opensim list --params` shows and --set accepts.
 std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
@@ -36,7 +37,8 @@ std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
     if (spec.type == Type::Number) {
       out.push_back(real(k.dotted, std::stod(k.value), spec.min, spec.max, spec.help));
     } else if (spec.type == Type::Integer) {
-      out.push_back(integer(k.dotted, toInt(std::stod(k.value)), toInt(spec.min), toInt(spec.max), spec.help));
+      out.push_back(integer(k.dotted, toInt(std::stod(k.value)), toInt(spec.min), toInt(spec.max),
+                            spec.help));
     } else if (spec.type == Type::Choice) {
       std::vector<std::string> choices{k.value};
       for (const auto& c : spec.choices)

@@ -1,6 +1,7 @@
 // The views a scene's [look] may name: the generic orbit, and the named components for what
-// the format's generic pieces do not say (the rope's tube and support, thesis 5.1.3; the charges' axis, 5.1.1). Adding
-// one: a function here, an entry in kViews, and its name in the schema's look.view choices.
+// the format's generic pieces do not say (the rope's tube and support, thesis 5.1.3; the charges'
+// axis, 5.1.1). Adding one: a function here, an entry in kViews, and its name in the schema's
+// look.view choices.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,7 +12,9 @@
 namespace opensim::demos {
 namespace {
 
-render::Color colour(const Eigen::Vector4d& c) { return c.cast<float>(); }
+render::Color colour(const Eigen::Vector4d& c) {
+  return c.cast<float>();
+}
 
 void drawSpringOverlay(render::Renderer& r, const SceneDemo& demo, const DrawContext& c) {
   if (!c.overlays.springs) return;
@@ -26,8 +29,8 @@ void orbitView(const SceneDemo& demo, DrawContext& c) {
   const float azimuth = float(look.azimuth + look.spin * demo.time());
   render::Background background;
   background.top = background.bottom = colour(look.background);
-  r.beginFrame(render::Camera::orbit(look.target.cast<float>(), float(look.distance) * size, azimuth,
-                                     float(look.elevation)),
+  r.beginFrame(render::Camera::orbit(look.target.cast<float>(), float(look.distance) * size,
+                                     azimuth, float(look.elevation)),
                background);
   if (look.ground) r.drawGround(float(look.groundY), 1.5f * size, size / 10);
   const auto x = toFloat(demo.particles().positions());

@@ -56,8 +56,8 @@ std::vector<Eigen::Matrix3Xd> referenceFrames(const DemoInfo& info, const Assets
   return out;
 }
 
-SolverTrial runTrial(const DemoInfo& info, const Assets& assets, const ChoiceRequest& r,
-                     int frames, double simulatedFrame, sim::Integrator method, int substeps,
+SolverTrial runTrial(const DemoInfo& info, const Assets& assets, const ChoiceRequest& r, int frames,
+                     double simulatedFrame, sim::Integrator method, int substeps,
                      const std::vector<Eigen::Matrix3Xd>& reference) {
   SolverTrial t;
   t.method = method;
@@ -71,7 +71,8 @@ SolverTrial runTrial(const DemoInfo& info, const Assets& assets, const ChoiceReq
     double worst = 0;
     for (int f = 1; f < frames; ++f) {
       demo->step(1.0 / r.fps);
-      const double e = measure.atFrame(*demo, measure.needsReference ? &reference[size_t(f)] : nullptr);
+      const double e =
+          measure.atFrame(*demo, measure.needsReference ? &reference[size_t(f)] : nullptr);
       if (!(e <= kStrayed)) {  // NaN too
         t.note = "left the scene at t = " + stepText(demo->time()) + " s";
         break;
@@ -110,7 +111,9 @@ std::string cell(const std::string& text) {
 
 }  // namespace
 
-std::span<const int> substepLadder() { return kLadder; }
+std::span<const int> substepLadder() {
+  return kLadder;
+}
 
 std::vector<std::string> SolverChoice::assignments() const {
   const SolverTrial* t = pick();
@@ -133,7 +136,8 @@ SolverChoice chooseSolver(const DemoInfo& info, const Assets& assets, const Choi
   c.request = r;
   const int frames = frameCount(r.seconds, r.fps);
   if (frames < 2)
-    throw ParamError("--tolerance: " + info.name + " must run at least two frames to measure an "
+    throw ParamError("--tolerance: " + info.name +
+                     " must run at least two frames to measure an "
                      "error (--seconds of at least 2 / fps)");
 
   // Which methods apply, from the scene itself (implicit Euler needs forces it can linearise),
@@ -204,8 +208,10 @@ std::string choiceText(const SolverChoice& c) {
   for (size_t i = 0; i < c.trials.size(); ++i) {
     const auto& t = c.trials[i];
     char error[32];
-    if (t.stable) std::snprintf(error, sizeof error, "%.3g", t.error);
-    else std::snprintf(error, sizeof error, "failed");
+    if (t.stable)
+      std::snprintf(error, sizeof error, "%.3g", t.error);
+    else
+      std::snprintf(error, sizeof error, "failed");
     std::snprintf(line, sizeof line, "  %-17s %9d %10.4g %11s %12lld %8.3f%s\n",
                   std::string(sim::name(t.method)).c_str(), t.substeps, t.dt, error, t.cost,
                   t.seconds, c.chosen == i ? "  <- chosen" : shortNote(t).c_str());
@@ -233,8 +239,9 @@ std::string choicesMarkdown(std::span<const SolverChoice> choices, const std::st
     const SolverTrial* t = c.pick();
     out << "| " << c.demo << " | " << cell(c.measure) << " | " << c.request.tolerance << " | ";
     if (t) {
-      out << sim::name(t->method) << " x" << t->substeps << " (dt " << analysis::number(t->dt, "%.4g")
-          << ") | " << analysis::number(t->error) << " | " << t->cost << " |\n";
+      out << sim::name(t->method) << " x" << t->substeps << " (dt "
+          << analysis::number(t->dt, "%.4g") << ") | " << analysis::number(t->error) << " | "
+          << t->cost << " |\n";
     } else {
       out << "none meets it | | |\n";
     }
@@ -253,7 +260,7 @@ std::string choicesMarkdown(std::span<const SolverChoice> choices, const std::st
                     std::string(sim::name(t.method)).c_str(), t.substeps, t.dt,
                     t.stable ? analysis::number(t.error).c_str() : "failed", t.cost,
                     1e3 * t.seconds,
-                    c.chosen == i ? "**chosen**"
+                    c.chosen == i                  ? "**chosen**"
                     : t.meets(c.request.tolerance) ? "meets"
                                                    : cell(shortNote(t)).c_str());
       out << row;
@@ -271,8 +278,8 @@ std::string choicesCsv(std::span<const SolverChoice> choices) {
       const auto& t = c.trials[i];
       out << c.demo << ',' << sim::name(t.method) << ',' << t.substeps << ',' << stepText(t.dt)
           << ',' << (t.stable ? stepText(t.error) : "inf") << ',' << t.cost << ',' << t.seconds
-          << ',' << t.stable << ',' << t.meets(c.request.tolerance) << ',' << (c.chosen == i)
-          << ',' << c.request.tolerance << '\n';
+          << ',' << t.stable << ',' << t.meets(c.request.tolerance) << ',' << (c.chosen == i) << ','
+          << c.request.tolerance << '\n';
     }
   }
   return out.str();

@@ -145,9 +145,8 @@ DemoInfo waterDemo() {
       integratorParam(sim::Integrator::Dopri5),
       stepParam(1.0 / 30),
   };
-  d.accuracy = deviationFromReference("the grid's side", [](const Demo& run) {
-    return static_cast<const WaterDemo&>(run).side();
-  });
+  d.accuracy = deviationFromReference(
+      "the grid's side", [](const Demo& run) { return static_cast<const WaterDemo&>(run).side(); });
   d.create = [](const Params& p, const Assets& a) { return std::make_unique<WaterDemo>(p, a); };
   return d;
 }

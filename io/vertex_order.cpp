@@ -42,22 +42,24 @@ std::vector<Eigen::Vector3d> aseVertices(std::istream& in, const std::filesystem
       long n = -1;
       if (!(words >> n) || n < 0 || n > kMaxMeshVertices ||
           static_cast<long>(all.size()) + n > kMaxMeshVertices)
-        fail(path, lineNumber, "*MESH_NUMVERTEX must be a count from 0 to " +
-                                   std::to_string(kMaxMeshVertices) + " in all");
+        fail(path, lineNumber,
+             "*MESH_NUMVERTEX must be a count from 0 to " + std::to_string(kMaxMeshVertices) +
+                 " in all");
       declared = n;
     } else if (token == "*MESH_VERTEX") {  // "*MESH_VERTEX i x y z", i within its object
       long index = -1;
       double x = 0, y = 0, z = 0;
       if (!(words >> index >> x >> y >> z) || index < 0)
-        fail(path, lineNumber, "expected '*MESH_VERTEX index x y z' with an index >= 0 and "
-                               "finite numbers");
+        fail(path, lineNumber,
+             "expected '*MESH_VERTEX index x y z' with an index >= 0 and "
+             "finite numbers");
       const long bound = declared >= 0 ? declared : kMaxMeshVertices;
       if (index >= bound)
-        fail(path, lineNumber, "*MESH_VERTEX index " + std::to_string(index) +
-                                   (declared >= 0 ? " is past the object's *MESH_NUMVERTEX " +
-                                                        std::to_string(declared)
-                                                  : " is over the limit of " +
-                                                        std::to_string(kMaxMeshVertices)));
+        fail(
+            path, lineNumber,
+            "*MESH_VERTEX index " + std::to_string(index) +
+                (declared >= 0 ? " is past the object's *MESH_NUMVERTEX " + std::to_string(declared)
+                               : " is over the limit of " + std::to_string(kMaxMeshVertices)));
       requireFinite(path, lineNumber, Eigen::Vector3d(x, y, z));
       if (static_cast<size_t>(index) >= object.size())
         object.resize(static_cast<size_t>(index) + 1, Eigen::Vector3d::Constant(NAN));

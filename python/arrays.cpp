@@ -8,16 +8,18 @@ namespace {
 // pybind11 marks an array built over foreign memory writable; clearing the flag is the way
 // to hand out a read-only view.
 py::array finish(py::array a, bool writable) {
-  if (!writable) py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  if (!writable)
+    py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return a;
 }
 }  // namespace
 
 py::array particleView(const Eigen::Matrix3Xd& m, py::handle owner, bool writable) {
   const auto d = static_cast<py::ssize_t>(sizeof(double));
-  return finish(py::array(py::dtype::of<double>(), {static_cast<py::ssize_t>(m.cols()), py::ssize_t(3)},
-                          {3 * d, d}, m.data(), owner),
-                writable);
+  return finish(
+      py::array(py::dtype::of<double>(), {static_cast<py::ssize_t>(m.cols()), py::ssize_t(3)},
+                {3 * d, d}, m.data(), owner),
+      writable);
 }
 
 py::array vectorView(const Eigen::VectorXd& v, py::handle owner, bool writable) {

@@ -45,14 +45,18 @@ void bindImage(py::module_& m) {
           "pixels",
           [](py::object self) {
             auto& img = self.cast<Image&>();
-            return py::array_t<std::uint8_t>({py::ssize_t(img.height), py::ssize_t(img.width), py::ssize_t(4)},
-                                             img.rgba.data(), self);
+            return py::array_t<std::uint8_t>(
+                {py::ssize_t(img.height), py::ssize_t(img.width), py::ssize_t(4)}, img.rgba.data(),
+                self);
           },
           "(h, w, 4) uint8 view (no copy)")
-      .def("save", [](const Image& img, const std::filesystem::path& path) { writePngAtomic(path, img); },
-           py::arg("path"), "Writes a PNG (under a temporary name, then renamed).")
+      .def(
+          "save",
+          [](const Image& img, const std::filesystem::path& path) { writePngAtomic(path, img); },
+          py::arg("path"), "Writes a PNG (under a temporary name, then renamed).")
       .def("__repr__", [](const Image& img) {
-        return "<opensim.Image " + std::to_string(img.width) + "x" + std::to_string(img.height) + ">";
+        return "<opensim.Image " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+               ">";
       });
   m.def("load_image", &loadImage, py::arg("path"));
 
@@ -60,14 +64,16 @@ void bindImage(py::module_& m) {
       .def_property_readonly("verdict", [](const CompareResult& r) { return toString(r.verdict); })
       .def_property_readonly("passed", &CompareResult::passed)
       .def("__bool__", &CompareResult::passed)
-      .def_property_readonly("decided_by", [](const CompareResult& r) { return toString(r.decidedBy); })
+      .def_property_readonly("decided_by",
+                             [](const CompareResult& r) { return toString(r.decidedBy); })
       .def_readonly("warned", &CompareResult::warned)
       .def_readonly("width", &CompareResult::width)
       .def_readonly("height", &CompareResult::height)
       .def_readonly("max_error", &CompareResult::maxError)
-      .def_property_readonly("max_at", [](const CompareResult& r) {
-        return py::make_tuple(r.maxX, r.maxY, r.maxChannel);
-      }, "(x, y, channel) of the first largest difference")
+      .def_property_readonly(
+          "max_at",
+          [](const CompareResult& r) { return py::make_tuple(r.maxX, r.maxY, r.maxChannel); },
+          "(x, y, channel) of the first largest difference")
       .def_readonly("mean_error", &CompareResult::meanError)
       .def_readonly("rms_error", &CompareResult::rmsError)
       .def_readonly("psnr", &CompareResult::psnr)
@@ -78,7 +84,8 @@ void bindImage(py::module_& m) {
       .def_readonly("perceptual_max", &CompareResult::perceptualMax)
       .def_readonly("pixels_over_perceptual", &CompareResult::pixelsOverPerceptual)
       .def_property_readonly("summary", &CompareResult::summary)
-      .def("__repr__", [](const CompareResult& r) { return "<opensim.CompareResult " + r.summary() + ">"; });
+      .def("__repr__",
+           [](const CompareResult& r) { return "<opensim.CompareResult " + r.summary() + ">"; });
 
   m.def(
       "compare",
@@ -90,7 +97,8 @@ void bindImage(py::module_& m) {
         o.hardFail = hardFail;
         o.allowFailures = allowFailures;
         o.metric = parseMetric(metric);
-        const Image a = imageOf(expected, "compare: expected"), b = imageOf(actual, "compare: actual");
+        const Image a = imageOf(expected, "compare: expected"),
+                    b = imageOf(actual, "compare: actual");
         py::gil_scoped_release unlocked;
         return compareImages(a, b, o);
       },
@@ -100,12 +108,13 @@ void bindImage(py::module_& m) {
       R"(Compares two images (Image, file name or uint8 array) in tiers, as `opensim compare`:
 identical bytes, then idiff's per-pixel rule (fail, fail_percent, hard_fail, allow_failures),
 then optionally a perceptual look (metric "ssim" or "flip").)");
-  m.def("diff_image",
-        [](const py::handle& expected, const py::handle& actual, double amplify) {
-          return diffImage(imageOf(expected, "diff_image"), imageOf(actual, "diff_image"), amplify);
-        },
-        py::arg("expected"), py::arg("actual"), py::arg("amplify") = 10.0,
-        "The difference, amplified, on the magma scale.");
+  m.def(
+      "diff_image",
+      [](const py::handle& expected, const py::handle& actual, double amplify) {
+        return diffImage(imageOf(expected, "diff_image"), imageOf(actual, "diff_image"), amplify);
+      },
+      py::arg("expected"), py::arg("actual"), py::arg("amplify") = 10.0,
+      "The difference, amplified, on the magma scale.");
 }
 
 }  // namespace opensim::python

@@ -42,7 +42,8 @@ void SimulationScene::draw(demos::DrawContext& c) const {
   r.beginFrame(render::Camera::orbit(framing_->centre, 1.8f * size, 30, 20));
   const auto points = demos::toFloat(ps.positions());
   std::vector<render::Vec3f> free, pinned;
-  for (int i = 0; i < ps.size(); ++i) (ps.isBlocked(i) ? pinned : free).push_back(points[size_t(i)]);
+  for (int i = 0; i < ps.size(); ++i)
+    (ps.isBlocked(i) ? pinned : free).push_back(points[size_t(i)]);
   const float radius = 0.012f * size;
   r.drawSpheres(free, radius, {0.85f, 0.55f, 0.3f, 1});
   r.drawSpheres(pinned, 1.5f * radius, {0.6f, 0.62f, 0.68f, 1});

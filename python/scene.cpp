@@ -38,7 +38,9 @@ const demos::DemoInfo& builtinOrFile(const std::string& nameOrPath) {
   return demos::findDemo(nameOrPath);  // throws, listing the valid names
 }
 
-std::string keyOf(const std::string& assignment) { return assignment.substr(0, assignment.find('=')); }
+std::string keyOf(const std::string& assignment) {
+  return assignment.substr(0, assignment.find('='));
+}
 
 // A renderer of the request's size over a fresh off-screen context.
 struct Canvas {
@@ -76,7 +78,8 @@ const sim::Simulation& Scene::simulation() const {
 }
 
 void Scene::step(int frames) {
-  if (frames < 0) throw std::invalid_argument("Scene.step: frames must be >= 0, got " + std::to_string(frames));
+  if (frames < 0)
+    throw std::invalid_argument("Scene.step: frames must be >= 0, got " + std::to_string(frames));
   const int end = frame() + frames;
   while (frame() < end) {
     checkSignals();
@@ -86,7 +89,8 @@ void Scene::step(int frames) {
 }
 
 double Scene::error() {
-  if (!info_) throw std::invalid_argument("Scene.error: a scene built from Python states no error measure");
+  if (!info_)
+    throw std::invalid_argument("Scene.error: a scene built from Python states no error measure");
   const demos::ErrorMeasure& measure = info_->accuracy;
   if (!measure.needsReference) return measure.atFrame(demo(), nullptr);
   if (!reference_) {

@@ -63,13 +63,17 @@ py::dict describe(const demos::DemoInfo& d) {
 }  // namespace
 
 void bindScene(py::module_& m) {
-  m.def("demos", [] {
-    std::vector<std::string> names;
-    for (const auto& d : demos::registry()) names.push_back(d.name);
-    return names;
-  }, "The builtin demos' names, in the thesis's order.");
-  m.def("demo_info", [](const std::string& name) { return describe(demos::findDemo(name)); },
-        py::arg("name"), "A builtin demo's title, thesis section, parameters and error measure.");
+  m.def(
+      "demos",
+      [] {
+        std::vector<std::string> names;
+        for (const auto& d : demos::registry()) names.push_back(d.name);
+        return names;
+      },
+      "The builtin demos' names, in the thesis's order.");
+  m.def(
+      "demo_info", [](const std::string& name) { return describe(demos::findDemo(name)); },
+      py::arg("name"), "A builtin demo's title, thesis section, parameters and error measure.");
 
   py::class_<Scene>(m, "Scene", R"(A scene run frame by frame: Scene("rope", ks=200) makes a builtin
 demo with parameters (demo_info(name)["params"] lists them), Scene(simulation) runs a
@@ -96,13 +100,15 @@ Simulation built in Python. Frame i shows t = i / fps.)")
       .def_property_readonly(
           "positions",
           [](py::object self) {
-            return particleView(self.cast<const Scene&>().demo().particles().positions(), self, false);
+            return particleView(self.cast<const Scene&>().demo().particles().positions(), self,
+                                false);
           },
           "(n, 3) read-only view of the particles' positions (no copy)")
       .def_property_readonly(
           "velocities",
           [](py::object self) {
-            return particleView(self.cast<const Scene&>().demo().particles().velocities(), self, false);
+            return particleView(self.cast<const Scene&>().demo().particles().velocities(), self,
+                                false);
           },
           "(n, 3) read-only view of the particles' velocities (no copy)")
       .def_property_readonly(
@@ -112,18 +118,20 @@ Simulation built in Python. Frame i shows t = i / fps.)")
           })
       .def_property_readonly("kinetic_energy",
                              [](const Scene& s) { return s.simulation().kineticEnergy(); })
-      .def_property_readonly("potential_energy",
-                             [](const Scene& s) { return s.simulation().potentialEnergy(); },
-                             "Sum over the forces that have a potential (gravity, springs, ...)")
-      .def_property_readonly("potential_energies",
-                             [](const Scene& s) { return potentialEnergies(s.simulation()); },
-                             "Each force's potential energy by name; None where it has none")
+      .def_property_readonly(
+          "potential_energy", [](const Scene& s) { return s.simulation().potentialEnergy(); },
+          "Sum over the forces that have a potential (gravity, springs, ...)")
+      .def_property_readonly(
+          "potential_energies", [](const Scene& s) { return potentialEnergies(s.simulation()); },
+          "Each force's potential energy by name; None where it has none")
       .def_property_readonly("energy",
                              [](const Scene& s) {
-                               return s.simulation().kineticEnergy() + s.simulation().potentialEnergy();
+                               return s.simulation().kineticEnergy() +
+                                      s.simulation().potentialEnergy();
                              })
-      .def_property_readonly("state_hash", [](const Scene& s) { return s.simulation().stateHash(); },
-                             "FNV-1a of the positions then velocities (tests/golden/state_hashes.txt)")
+      .def_property_readonly(
+          "state_hash", [](const Scene& s) { return s.simulation().stateHash(); },
+          "FNV-1a of the positions then velocities (tests/golden/state_hashes.txt)")
       .def_property_readonly("error_measure",
                              [](const Scene& s) {
                                py::dict d;

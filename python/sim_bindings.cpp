@@ -15,7 +15,9 @@ using namespace sim;
 
 namespace {
 
-Integrator integratorArg(const std::string& name) { return parseIntegrator(name); }
+Integrator integratorArg(const std::string& name) {
+  return parseIntegrator(name);
+}
 
 void bindParticleSystem(py::module_& m) {
   py::class_<ParticleSystem>(m, "ParticleSystem",
@@ -51,14 +53,20 @@ void bindParticleSystem(py::module_& m) {
           "(n, 3) writable view of the velocities (keep a pinned particle's at zero)")
       .def_property_readonly(
           "masses",
-          [](py::object self) { return vectorView(self.cast<ParticleSystem&>().masses(), self, false); },
+          [](py::object self) {
+            return vectorView(self.cast<ParticleSystem&>().masses(), self, false);
+          },
           "(n,) read-only view; set_mass changes one")
-      .def_property_readonly(
-          "charges",
-          [](py::object self) { return vectorView(self.cast<ParticleSystem&>().charges(), self, false); })
-      .def_property_readonly(
-          "lifetimes",
-          [](py::object self) { return vectorView(self.cast<ParticleSystem&>().lifetimes(), self, false); })
+      .def_property_readonly("charges",
+                             [](py::object self) {
+                               return vectorView(self.cast<ParticleSystem&>().charges(), self,
+                                                 false);
+                             })
+      .def_property_readonly("lifetimes",
+                             [](py::object self) {
+                               return vectorView(self.cast<ParticleSystem&>().lifetimes(), self,
+                                                 false);
+                             })
       .def("position", &ParticleSystem::position)
       .def("velocity", &ParticleSystem::velocity)
       .def("mass", &ParticleSystem::mass)
@@ -88,7 +96,8 @@ void bindSprings(py::module_& m) {
       .def("add", &SpringList::add, py::arg("i"), py::arg("j"), py::arg("rest"), py::arg("ks"),
            py::arg("kd") = 0.0, "Appends a spring; returns its index.")
       .def("set", &SpringList::set, py::arg("s"), py::arg("rest"), py::arg("ks"), py::arg("kd"))
-      .def("set_constants", &SpringList::setConstants, py::arg("rest"), py::arg("ks"), py::arg("kd"))
+      .def("set_constants", &SpringList::setConstants, py::arg("rest"), py::arg("ks"),
+           py::arg("kd"))
       .def("__len__", &SpringList::size)
       .def("__getitem__", [](const SpringList& list, int s) {
         if (s < 0) s += list.size();
@@ -100,9 +109,12 @@ void bindSprings(py::module_& m) {
 void bindForces(py::module_& m) {
   py::class_<Force, std::shared_ptr<Force>>(m, "Force", "A force on the whole system (thesis 3.4).")
       .def_property_readonly("name", &Force::name)
-      .def("potential_energy",
-           [](const Force& f, const ParticleSystem& ps) { return f.potentialEnergy(ps, ps.positions()); },
-           "The potential energy at the system's positions, or None for a force without one.")
+      .def(
+          "potential_energy",
+          [](const Force& f, const ParticleSystem& ps) {
+            return f.potentialEnergy(ps, ps.positions());
+          },
+          "The potential energy at the system's positions, or None for a force without one.")
       .def("__repr__", [](const Force& f) { return "<opensim." + f.name() + ">"; });
   py::class_<ConstantAcceleration, Force, std::shared_ptr<ConstantAcceleration>> weight(
       m, "ConstantAcceleration", "f = m g on every particle (the weight).");
@@ -122,8 +134,8 @@ void bindForces(py::module_& m) {
       .def(py::init<double, double>(), py::arg("C") = 200.0, py::arg("softening") = 0.0)
       .def_readwrite("C", &PairwiseCoulomb::C)
       .def_readwrite("softening", &PairwiseCoulomb::softening);
-  py::class_<SpringForce, Force, std::shared_ptr<SpringForce>>(m, "SpringForce",
-                                                               "The damped springs of a SpringList.")
+  py::class_<SpringForce, Force, std::shared_ptr<SpringForce>>(
+      m, "SpringForce", "The damped springs of a SpringList.")
       .def(py::init<SpringList>(), py::arg("springs"))
       .def_readwrite("springs", &SpringForce::springs);
 
@@ -132,8 +144,8 @@ void bindForces(py::module_& m) {
       .def_property_readonly("name", &BehaviourFunction::name)
       .def_property_readonly("dimension", &BehaviourFunction::dimension)
       .def_property_readonly("arity", &BehaviourFunction::arity);
-  py::class_<ZeroLengthSpringBehaviour, BehaviourFunction, std::shared_ptr<ZeroLengthSpringBehaviour>>(
-      m, "ZeroLengthSpring")
+  py::class_<ZeroLengthSpringBehaviour, BehaviourFunction,
+             std::shared_ptr<ZeroLengthSpringBehaviour>>(m, "ZeroLengthSpring")
       .def(py::init<>());
   py::class_<DistanceConstraintBehaviour, BehaviourFunction,
              std::shared_ptr<DistanceConstraintBehaviour>>(m, "DistanceConstraint")
@@ -159,16 +171,16 @@ void bindSimulation(py::module_& m) {
            py::arg("integrator") = "rk4", py::arg("particles") = py::none())
       .def_property_readonly("particles", py::overload_cast<>(&Simulation::particles),
                              py::return_value_policy::reference_internal)
-      .def_property_readonly(
-          "positions",
-          [](py::object self) {
-            return particleView(self.cast<Simulation&>().particles().positions(), self, true);
-          })
-      .def_property_readonly(
-          "velocities",
-          [](py::object self) {
-            return particleView(self.cast<Simulation&>().particles().velocities(), self, true);
-          })
+      .def_property_readonly("positions",
+                             [](py::object self) {
+                               return particleView(self.cast<Simulation&>().particles().positions(),
+                                                   self, true);
+                             })
+      .def_property_readonly("velocities",
+                             [](py::object self) {
+                               return particleView(
+                                   self.cast<Simulation&>().particles().velocities(), self, true);
+                             })
       .def(
           "add",
           [](Simulation& s, std::shared_ptr<Force> force) {
@@ -195,9 +207,8 @@ void bindSimulation(py::module_& m) {
       .def(
           "add_triangle_collider",
           [](Simulation& s, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-             const Eigen::Vector3d& c, double alpha) {
-            s.colliders().add<TriangleCollider>(Triangle(a, b, c), alpha);
-          },
+             const Eigen::Vector3d& c,
+             double alpha) { s.colliders().add<TriangleCollider>(Triangle(a, b, c), alpha); },
           py::arg("p1"), py::arg("p2"), py::arg("p3"), py::arg("alpha") = 1.0)
       .def_property(
           "integrator", [](const Simulation& s) { return std::string(name(s.integrator())); },
@@ -216,8 +227,8 @@ void bindSimulation(py::module_& m) {
       .def_property_readonly("kinetic_energy", &Simulation::kineticEnergy)
       .def_property_readonly("potential_energy", &Simulation::potentialEnergy,
                              "Sum over the forces that have a potential")
-      .def_property_readonly("energy",
-                             [](const Simulation& s) { return s.kineticEnergy() + s.potentialEnergy(); })
+      .def_property_readonly(
+          "energy", [](const Simulation& s) { return s.kineticEnergy() + s.potentialEnergy(); })
       .def_property_readonly("potential_energies", &potentialEnergies,
                              "Each force's potential energy by name; None where it has none")
       .def_property_readonly("state_hash", &Simulation::stateHash)
@@ -242,11 +253,14 @@ py::dict potentialEnergies(const Simulation& simulation) {
 }
 
 void bindSim(py::module_& m) {
-  m.def("integrators", [] {
-    std::vector<std::string> names;
-    for (Integrator i : allIntegrators()) names.emplace_back(name(i));
-    return names;
-  }, "Every integrator's name, for Simulation(integrator=...) and a scene's integrator=.");
+  m.def(
+      "integrators",
+      [] {
+        std::vector<std::string> names;
+        for (Integrator i : allIntegrators()) names.emplace_back(name(i));
+        return names;
+      },
+      "Every integrator's name, for Simulation(integrator=...) and a scene's integrator=.");
   m.def("integrator_order", [](const std::string& n) { return order(integratorArg(n)); });
   bindParticleSystem(m);
   bindSprings(m);

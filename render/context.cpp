@@ -72,7 +72,7 @@ GLuint makeRenderbuffer(GLenum format, int samples, int w, int h) {
 
 // The platform for `wanted` (Auto: $OPENSIM_GL, else the first that works).
 std::pair<GlBackend, std::unique_ptr<GlPlatform>> makePlatform(GlBackend wanted, int major,
-                                                                int minor) {
+                                                               int minor) {
   if (wanted == GlBackend::Auto) {
     if (const char* env = std::getenv("OPENSIM_GL"); env && *env) wanted = parseGlBackend(env);
   }

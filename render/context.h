@@ -47,7 +47,7 @@ class OffscreenContext {
   int height() const;
   int samples() const;
   void makeCurrent();
-  GlBackend backend() const;  // the one in use (never Auto)
+  GlBackend backend() const;       // the one in use (never Auto)
   std::string glRenderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
   // GL names of the framebuffer drawn into (multisampled, or the resolve one when

@@ -105,8 +105,11 @@ std::u32string decodeUtf8(std::string_view text) {
   out.reserve(text.size());
   for (size_t i = 0; i < text.size();) {
     const auto lead = static_cast<unsigned char>(text[i]);
-    const int extra = lead < 0x80 ? 0 : (lead >> 5) == 6 ? 1 : (lead >> 4) == 14 ? 2
-                                      : (lead >> 3) == 30 ? 3 : -1;
+    const int extra = lead < 0x80         ? 0
+                      : (lead >> 5) == 6  ? 1
+                      : (lead >> 4) == 14 ? 2
+                      : (lead >> 3) == 30 ? 3
+                                          : -1;
     char32_t c = extra <= 0 ? lead : lead & (0x3Fu >> extra);  // the lead byte's payload
     bool valid = extra >= 0 && i + static_cast<size_t>(extra) < text.size();
     for (int k = 1; valid && k <= extra; ++k) {

@@ -15,7 +15,7 @@ struct GlyphAtlas {
   struct Entry {
     float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels from the pen on the baseline
     float u0 = 0, v0 = 0, u1 = 0, v1 = 0;
-    bool blank = true;                      // nothing to draw (a space)
+    bool blank = true;  // nothing to draw (a space)
   };
   GLuint texture = 0;
   int shelfX = 0, shelfY = 0, shelfHeight = 0;
@@ -56,13 +56,19 @@ struct GlyphAtlas {
       if (shelfY + b.height + 1 > kSize) return nullptr;
       glBindTexture(GL_TEXTURE_2D, texture);
       glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-      glTexSubImage2D(GL_TEXTURE_2D, 0, shelfX, shelfY, b.width, b.height, GL_RED,
-                      GL_UNSIGNED_BYTE, b.coverage.data());
+      glTexSubImage2D(GL_TEXTURE_2D, 0, shelfX, shelfY, b.width, b.height, GL_RED, GL_UNSIGNED_BYTE,
+                      b.coverage.data());
       glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
       const auto f = [](int v) { return static_cast<float>(v); };
-      e = {f(b.left), f(b.top), f(b.left + b.width), f(b.top + b.height),
-           f(shelfX) / kSize, f(shelfY) / kSize, f(shelfX + b.width) / kSize,
-           f(shelfY + b.height) / kSize, false};
+      e = {f(b.left),
+           f(b.top),
+           f(b.left + b.width),
+           f(b.top + b.height),
+           f(shelfX) / kSize,
+           f(shelfY) / kSize,
+           f(shelfX + b.width) / kSize,
+           f(shelfY + b.height) / kSize,
+           false};
       shelfX += b.width + 1;
       shelfHeight = std::max(shelfHeight, b.height);
     }

@@ -39,8 +39,9 @@ Texture Texture::fromFile(const std::filesystem::path& file, bool srgb) {
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
   if (largest > 0 && (pixels.width > largest || pixels.height > largest)) {
     throw RenderError("texture " + file.string() + ": " + std::to_string(pixels.width) + "x" +
-                      std::to_string(pixels.height) + " pixels is larger than this OpenGL allows (" +
-                      std::to_string(largest) + " a side)");
+                      std::to_string(pixels.height) +
+                      " pixels is larger than this OpenGL allows (" + std::to_string(largest) +
+                      " a side)");
   }
   try {
     return Texture(pixels, srgb);

@@ -98,7 +98,8 @@ void VideoEncoder::open(const std::filesystem::path& file, const std::string& la
   rc = avio_open(&format_->pb, file.c_str(), AVIO_FLAG_WRITE);
   if (rc < 0) fail("cannot create " + file.string() + " (is the folder writable?)", rc);
   fileOpen_ = true;
-  if (!options.comment.empty()) av_dict_set(&format_->metadata, "comment", options.comment.c_str(), 0);
+  if (!options.comment.empty())
+    av_dict_set(&format_->metadata, "comment", options.comment.c_str(), 0);
   AVDictionary* muxerOptions = nullptr;
   av_dict_set(&muxerOptions, "movflags", "+faststart", 0);  // moov first: streams in browsers
   rc = avformat_write_header(format_, &muxerOptions);

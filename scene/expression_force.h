@@ -4,9 +4,10 @@
 // mode), not re-parsed per particle.
 #pragma once
 
+#include <muParser.h>
+
 #include <map>
 #include <memory>
-#include <muParser.h>
 #include <stdexcept>
 #include <vector>
 

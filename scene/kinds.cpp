@@ -5,8 +5,8 @@
 
 #include "io/mesh_io.h"
 #include "scene/expression_force.h"
-#include "sim/random.h"
 #include "sim/forces.h"
+#include "sim/random.h"
 #include "sim/spring_system.h"
 #include "sim/voxel_grid.h"
 
@@ -104,7 +104,8 @@ void randomSet(Reader& r, Build& b) {
     } else if (shape == "sphere") {
       if (c.squaredNorm() <= 1) x.push_back(centre + radius * c);
     } else if (shape == "disc") {  // in the xz plane
-      if (c.x() * c.x() + c.z() * c.z() <= 1) x.push_back(centre + radius * Eigen::Vector3d(c.x(), 0, c.z()));
+      if (c.x() * c.x() + c.z() * c.z() <= 1)
+        x.push_back(centre + radius * Eigen::Vector3d(c.x(), 0, c.z()));
     } else {  // cone, apex at the centre, opening upwards (+y) to `radius` at `height`
       const double y = (c.y() + 1) / 2;
       if (c.x() * c.x() + c.z() * c.z() <= y * y)
@@ -132,7 +133,9 @@ void meshSet(Reader& r, Build& b) {
   }
 }
 
-void weight(Reader& r, Build& b) { b.sim.forces().add<sim::Weight>(r.vec3("g")); }
+void weight(Reader& r, Build& b) {
+  b.sim.forces().add<sim::Weight>(r.vec3("g"));
+}
 
 void viscosity(Reader& r, Build& b) {
   const double k = r.number("k");
@@ -175,9 +178,9 @@ void springs(Reader& r, Build& b) {
       r.error("topology", "'mesh-edges' needs a set of kind 'mesh'");
       return;
     }
-    list = sim::springsFromMesh(*set->mesh,
-                                rest >= 0 ? sim::RestLength::fixed(rest) : sim::RestLength::edgeLength(),
-                                ks, kd, set->first);
+    list = sim::springsFromMesh(
+        *set->mesh, rest >= 0 ? sim::RestLength::fixed(rest) : sim::RestLength::edgeLength(), ks,
+        kd, set->first);
   }
   b.springs.push_back(&b.sim.forces().add<sim::SpringForce>(std::move(list)).springs);
 }
@@ -189,8 +192,10 @@ void voxelField(Reader& r, Build& b) {
   const std::string pattern = r.text("pattern");
   const double radius = r.number("radius");
   sim::VectorField grid(origin, cell, Eigen::Vector3i(n, n, n));
-  if (pattern == "centre") grid = sim::centrePointingField(std::move(grid), magnitude);
-  else if (pattern == "outward") grid = sim::outwardField(std::move(grid), magnitude);
+  if (pattern == "centre")
+    grid = sim::centrePointingField(std::move(grid), magnitude);
+  else if (pattern == "outward")
+    grid = sim::outwardField(std::move(grid), magnitude);
   else {
     const Eigen::Vector3d centre = grid.centre();
     grid = sim::sphereSurfaceField(std::move(grid), centre, radius, magnitude);
@@ -281,34 +286,41 @@ const Keys& setKeys() {
 
 const std::vector<KindEntry>& setKinds() {
   static const std::vector<KindEntry> kinds{
-      {{"list", "explicit particles",
+      {{"list",
+        "explicit particles",
         {keyOf("positions", Type::Points, kRequired, "one [x, y, z] per particle"),
          keyOf("velocities", Type::Points, "[]", "per-particle start velocities (or none)"),
          keyOf("masses", Type::Numbers, "[]", "per-particle masses (or none: `mass`)"),
          keyOf("charges", Type::Numbers, "[]", "per-particle charges (or none: `charge`)")}},
        listSet},
-      {{"line", "particle i at start + i * step",
+      {{"line",
+        "particle i at start + i * step",
         {integer("count", kRequired, 1, 1e7, "number of particles"),
          keyOf("start", Type::Vec3, "[0, 0, 0]", "the first particle"),
          keyOf("step", Type::Vec3, "[1, 0, 0]", "from one particle to the next")}},
        lineSet},
-      {{"grid", "a lattice, x fastest",
+      {{"grid",
+        "a lattice, x fastest",
         {integer("nx", "1", 1, 1e4, "points along x"), integer("ny", "1", 1, 1e4, "points along y"),
          integer("nz", "1", 1, 1e4, "points along z"),
          keyOf("origin", Type::Vec3, "[0, 0, 0]", "the first point"),
          keyOf("spacing", Type::Vec3, "[1, 1, 1]", "distance between neighbours per axis")}},
        gridSet},
-      {{"random", "uniform points in a shape",
+      {{"random",
+        "uniform points in a shape",
         {integer("count", kRequired, 1, 1e7, "number of particles"),
-         choiceOf("shape", {"box", "sphere", "disc", "cone"}, "the shape (disc: xz plane; cone: apex at centre, opening up)"),
+         choiceOf("shape", {"box", "sphere", "disc", "cone"},
+                  "the shape (disc: xz plane; cone: apex at centre, opening up)"),
          keyOf("centre", Type::Vec3, "[0, 0, 0]", "centre of the shape"),
          keyOf("size", Type::Vec3, "[1, 1, 1]", "box side lengths"),
          number("radius", "1", 0, kInf, "", "sphere/disc radius, cone radius at its height"),
          number("height", "1", 0, kInf, "", "cone height"),
          integer("seed", "1", 0, 2147483647, "random seed (same seed, same points)")}},
        randomSet},
-      {{"mesh", "a particle per vertex of a mesh file (assimp: ASE, OBJ, ...)",
-        {keyOf("file", Type::String, kRequired, "mesh file, beside the scene or in the assets folder"),
+      {{"mesh",
+        "a particle per vertex of a mesh file (assimp: ASE, OBJ, ...)",
+        {keyOf("file", Type::String, kRequired,
+               "mesh file, beside the scene or in the assets folder"),
          integer("vertices", "0", 0, 1e8, "expected vertex count (0: any)")}},
        meshSet},
   };
@@ -322,29 +334,37 @@ const Keys& forceKeys() {
 
 const std::vector<KindEntry>& forceKinds() {
   static const std::vector<KindEntry> kinds{
-      {{"weight", "f = m g on every particle (thesis 3.4.1)",
+      {{"weight",
+        "f = m g on every particle (thesis 3.4.1)",
         {keyOf("g", Type::Vec3, "[0, -9, 0]", "acceleration of gravity")}},
        weight},
-      {{"viscosity", "air drag f = -k v (thesis 3.4.2); k = 0 adds nothing",
+      {{"viscosity",
+        "air drag f = -k v (thesis 3.4.2); k = 0 adds nothing",
         {number("k", kRequired, 0, kInf, "", "drag coefficient")}},
        viscosity},
-      {{"gravitation", "pairwise f = G m1 m2 / r^2 (thesis 3.4.3)",
+      {{"gravitation",
+        "pairwise f = G m1 m2 / r^2 (thesis 3.4.3)",
         {number("G", "1", 0, kInf, "", "gravitational constant"),
          number("softening", "0", 0, kInf, "length", "eps in r^2 + eps^2")}},
        gravitation},
-      {{"coulomb", "pairwise f = C q1 q2 / r^2, like charges repel (thesis 3.4.4)",
+      {{"coulomb",
+        "pairwise f = C q1 q2 / r^2, like charges repel (thesis 3.4.4)",
         {number("C", "200", -kInf, kInf, "", "Coulomb constant"),
          number("softening", "0", 0, kInf, "length", "eps in r^2 + eps^2")}},
        coulomb},
-      {{"springs", "damped springs (thesis 3.4.5): a chain, pairs, or a mesh's edges (createFromMesh)",
+      {{"springs",
+        "damped springs (thesis 3.4.5): a chain, pairs, or a mesh's edges (createFromMesh)",
         {keyOf("set", Type::String, kRequired, "the particle set they join"),
          choiceOf("topology", {"chain", "pairs", "mesh-edges"}, "which particles are joined"),
-         number("rest", "-1", -1, kInf, "length", "rest length; -1: the start distance (mesh: edge length)"),
+         number("rest", "-1", -1, kInf, "length",
+                "rest length; -1: the start distance (mesh: edge length)"),
          number("ks", kRequired, 0, kInf, "", "stiffness"),
          number("kd", "0", 0, kInf, "", "damping along the spring"),
-         keyOf("pairs", Type::Integers, "[]", "topology 'pairs': i0, j0, i1, j1, ... (set indices)")}},
+         keyOf("pairs", Type::Integers, "[]",
+               "topology 'pairs': i0, j0, i1, j1, ... (set indices)")}},
        springs},
-      {{"voxel-field", "a force stored per cell of a cubic voxel grid (thesis 3.4.6)",
+      {{"voxel-field",
+        "a force stored per cell of a cubic voxel grid (thesis 3.4.6)",
         {keyOf("origin", Type::Vec3, "[-100, -100, -100]", "the grid's corner"),
          keyOf("cell", Type::Vec3, "[20, 20, 20]", "cell size"),
          integer("cells", "10", 1, 512, "cells per axis"),
@@ -352,7 +372,9 @@ const std::vector<KindEntry>& forceKinds() {
          number("magnitude", "10", 0, kInf, "force", "length of every cell's vector"),
          number("radius", "50", 0, kInf, "length", "sphere-surface: the sphere's radius")}},
        voxelField},
-      {{"expression", "a user force: fx, fy, fz expressions (muParser) of x, y, z, vx, vy, vz, t, m, q, i and the [params]",
+      {{"expression",
+        "a user force: fx, fy, fz expressions (muParser) of x, y, z, vx, vy, vz, t, m, q, i and "
+        "the [params]",
         {keyOf("fx", Type::String, "0", "x component of the force"),
          keyOf("fy", Type::String, "0", "y component of the force"),
          keyOf("fz", Type::String, "0", "z component of the force")}},
@@ -370,21 +392,28 @@ const Keys& colliderKeys() {
 
 const std::vector<KindEntry>& colliderKinds() {
   static const std::vector<KindEntry> kinds{
-      {{"plane", "one-sided plane (thesis 3.6)",
+      {{"plane",
+        "one-sided plane (thesis 3.6)",
         {keyOf("point", Type::Vec3, "[0, 0, 0]", "a point on the plane"),
          keyOf("normal", Type::Vec3, "[0, 1, 0]", "the side particles bounce off")}},
        planeCollider},
-      {{"triangle", "two-sided triangle (thesis 3.6)",
+      {{"triangle",
+        "two-sided triangle (thesis 3.6)",
         {keyOf("a", Type::Vec3, kRequired, "corner"), keyOf("b", Type::Vec3, kRequired, "corner"),
          keyOf("c", Type::Vec3, kRequired, "corner"),
-         number("tolerance", "0", 0, kInf, "", "inside-test tolerance (a distance, or an area for thesis-area)"),
+         number("tolerance", "0", 0, kInf, "",
+                "inside-test tolerance (a distance, or an area for thesis-area)"),
          choiceOf("inside", {"edge-functions", "thesis-area"}, "inside test")}},
        triangleCollider},
-      {{"box", "particles inside stay inside (six planes facing in)",
-        {keyOf("min", Type::Vec3, kRequired, "lowest corner"), keyOf("max", Type::Vec3, kRequired, "highest corner")}},
+      {{"box",
+        "particles inside stay inside (six planes facing in)",
+        {keyOf("min", Type::Vec3, kRequired, "lowest corner"),
+         keyOf("max", Type::Vec3, kRequired, "highest corner")}},
        boxCollider},
-      {{"mesh", "every triangle of a mesh file",
-        {keyOf("file", Type::String, kRequired, "mesh file, beside the scene or in the assets folder"),
+      {{"mesh",
+        "every triangle of a mesh file",
+        {keyOf("file", Type::String, kRequired,
+               "mesh file, beside the scene or in the assets folder"),
          number("tolerance", "0", 0, kInf, "length", "inside-test tolerance")}},
        meshCollider},
   };

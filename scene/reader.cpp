@@ -1,8 +1,9 @@
 #include "scene/reader.h"
 
+#include <muParser.h>
+
 #include <algorithm>
 #include <cmath>
-#include <muParser.h>
 #include <sstream>
 
 namespace opensim::scene {
@@ -94,15 +95,16 @@ bool Reader::toNumber(const std::string& key, const toml::node& n, double& out) 
       return false;
     }
   }
-  error(key, "expected a number or an expression of the [params], got " +
-                 std::string(tomlTypeName(n)));
+  error(key,
+        "expected a number or an expression of the [params], got " + std::string(tomlTypeName(n)));
   return false;
 }
 
 double Reader::number(const std::string& key) {
   const toml::node* n = node(key);
   double v = 0;
-  if (!n || !toNumber(key, *n, v) || !inRange(key, v)) return std::clamp(0.0, spec(key).min, spec(key).max);
+  if (!n || !toNumber(key, *n, v) || !inRange(key, v))
+    return std::clamp(0.0, spec(key).min, spec(key).max);
   record(key, formatNumber(v));
   return v;
 }
@@ -233,9 +235,9 @@ void Reader::finish() {
     const std::string close = nearest(name, valid);
     std::string list;
     for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
-    context_.diagnostics.error(
-        placeOf(value), path_.empty() ? name : path_ + "." + name,
-        "unknown key" + (close.empty() ? "; valid keys: " + list : "; did you mean '" + close + "'?"));
+    context_.diagnostics.error(placeOf(value), path_.empty() ? name : path_ + "." + name,
+                               "unknown key" + (close.empty() ? "; valid keys: " + list
+                                                              : "; did you mean '" + close + "'?"));
   }
 }
 

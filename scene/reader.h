@@ -5,11 +5,12 @@
 // expressions of the scene's [params] ("2*ks"), evaluated once at load.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <Eigen/Core>
 #include <deque>
 #include <map>
 #include <string>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "scene/diagnostics.h"

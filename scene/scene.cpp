@@ -48,7 +48,8 @@ void checkOverrides(const toml::table& base, const toml::table& over, const std:
 }
 
 toml::table parseFile(const fs::path& file, std::vector<std::string>& files, int depth) {
-  if (depth > 8) throw errorAt({file.string(), 1, 1}, "include", "includes nest deeper than 8 (a cycle?)");
+  if (depth > 8)
+    throw errorAt({file.string(), 1, 1}, "include", "includes nest deeper than 8 (a cycle?)");
   toml::table tree;
   try {
     tree = toml::parse_file(file.string());
@@ -104,14 +105,18 @@ void readParams(ReadContext& c, const toml::table& tree, Scene& scene) {
   for (const auto& [name, node] : inFileOrder(c, tableAt(c, tree, "params", "params"))) {
     const std::string path = "params." + name;
     if (!node->is_table()) {
-      c.diagnostics.error(placeOf(*node), path, "expected a table, e.g. { default = 1, min = 0, max = 10 }");
+      c.diagnostics.error(placeOf(*node), path,
+                          "expected a table, e.g. { default = 1, min = 0, max = 10 }");
       continue;
     }
     Reader r(c, *node->as_table(), path, spec.keys);
-    SceneParam p{name, r.text("help"), r.number("default"), r.number("min"), r.number("max"),
+    SceneParam p{name,
+                 r.text("help"),
+                 r.number("default"),
+                 r.number("min"),
+                 r.number("max"),
                  r.flag("integer")};
-    if (p.value < p.min || p.value > p.max)
-      r.error("default", "outside its own [min, max]");
+    if (p.value < p.min || p.value > p.max) r.error("default", "outside its own [min, max]");
     if (p.integer && p.value != double(long(p.value))) r.error("default", "not a whole number");
     r.finish();
     c.params[name] = p.value;
@@ -132,7 +137,8 @@ void readEntries(ReadContext& c, const toml::table& tree, const TableSpec& spec,
     const auto* kindNode = table.get("kind");
     const auto names = spec.kindNames();
     std::string kind = kindNode && kindNode->is_string() ? kindNode->as_string()->get() : "";
-    auto entry = std::find_if(kinds.begin(), kinds.end(), [&](auto& k) { return k.kind.name == kind; });
+    auto entry =
+        std::find_if(kinds.begin(), kinds.end(), [&](auto& k) { return k.kind.name == kind; });
     if (entry == kinds.end()) {
       Reader r(c, table, path, spec.keysFor(""));
       if (!kindNode) r.error("kind", "missing; expected one of the kinds below");
@@ -157,7 +163,8 @@ SceneSource SceneSource::read(const fs::path& file) {
   SceneSource s;
   s.file_ = file;
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw errorAt({file.string(), 1, 1}, "", "no such scene file");
+  if (!fs::is_regular_file(file, ec))
+    throw errorAt({file.string(), 1, 1}, "", "no such scene file");
   s.tree_ = parseFile(file, s.files_, 0);
   return s;
 }
@@ -174,8 +181,10 @@ void SceneSource::set(const std::vector<std::string>& assignments) {
     const std::string text = a.substr(eq + 1);
     const auto* params = tree_.get("params");
     if (key.find('.') == std::string::npos) {
-      if (params && params->is_table() && params->as_table()->contains(key)) key = "params." + key + ".default";
-      else if (key == "integrator" || key == "dt") key = "solver." + key;
+      if (params && params->is_table() && params->as_table()->contains(key))
+        key = "params." + key + ".default";
+      else if (key == "integrator" || key == "dt")
+        key = "solver." + key;
     }
     toml::table parsed;
     try {

@@ -3,11 +3,12 @@
 // thrown at once as a SceneError ("FILE:LINE:COL: key: expected ...").
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <Eigen/Core>
 #include <filesystem>
 #include <map>
 #include <string>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "scene/diagnostics.h"

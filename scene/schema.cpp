@@ -23,7 +23,9 @@ std::vector<std::string> integratorNames() {
   return names;
 }
 
-Kind kindOf(const KindEntry& e) { return e.kind; }
+Kind kindOf(const KindEntry& e) {
+  return e.kind;
+}
 
 std::vector<Kind> kindsOf(const std::vector<KindEntry>& entries) {
   std::vector<Kind> out;
@@ -35,16 +37,26 @@ std::vector<Kind> kindsOf(const std::vector<KindEntry>& entries) {
 
 const char* typeName(Type type) {
   switch (type) {
-    case Type::Number: return "number";
-    case Type::Integer: return "integer";
-    case Type::Bool: return "bool";
-    case Type::String: return "string";
-    case Type::Choice: return "choice";
-    case Type::Vec3: return "[x, y, z]";
-    case Type::Color: return "[r, g, b, a]";
-    case Type::Integers: return "[integers]";
-    case Type::Points: return "[[x, y, z], ...]";
-    case Type::Numbers: return "[numbers]";
+    case Type::Number:
+      return "number";
+    case Type::Integer:
+      return "integer";
+    case Type::Bool:
+      return "bool";
+    case Type::String:
+      return "string";
+    case Type::Choice:
+      return "choice";
+    case Type::Vec3:
+      return "[x, y, z]";
+    case Type::Color:
+      return "[r, g, b, a]";
+    case Type::Integers:
+      return "[integers]";
+    case Type::Points:
+      return "[[x, y, z], ...]";
+    case Type::Numbers:
+      return "[numbers]";
   }
   return "?";
 }
@@ -64,10 +76,16 @@ std::string KeySpec::rangeText() const {
   return "[" + formatNumber(min) + ", " + formatNumber(max) + "]";
 }
 
-KeySpec number(std::string key, std::string defaultText, double min, double max,
-               std::string unit, std::string help) {
-  return {std::move(key), Type::Number, std::move(defaultText), min, max, std::move(unit),
-          std::move(help), {}};
+KeySpec number(std::string key, std::string defaultText, double min, double max, std::string unit,
+               std::string help) {
+  return {std::move(key),
+          Type::Number,
+          std::move(defaultText),
+          min,
+          max,
+          std::move(unit),
+          std::move(help),
+          {}};
 }
 KeySpec integer(std::string key, std::string defaultText, double min, double max,
                 std::string help) {
@@ -105,14 +123,16 @@ const Keys& topLevelKeys() {
       number("length", "10", 0.001, 3600, "s", "default video length"),
       keyOf("stills", Type::Numbers, "[0]", "times (s) written as PNG stills by default"),
       keyOf("overlays", Type::String, "", "default --show list, e.g. \"velocities,forces\""),
-      keyOf("include", Type::String, "", "a scene file this one starts from (relative to this file); see [overrides]"),
+      keyOf("include", Type::String, "",
+            "a scene file this one starts from (relative to this file); see [overrides]"),
   };
   return keys;
 }
 
 const std::vector<TableSpec>& tables() {
   static const std::vector<TableSpec> specs{
-      {"params", "named numbers the rest of the scene may use in expressions, and `--set NAME=X` changes",
+      {"params",
+       "named numbers the rest of the scene may use in expressions, and `--set NAME=X` changes",
        true,
        {number("default", kRequired, -kInf, kInf, "", "the value"),
         number("min", "-1e300", -kInf, kInf, "", "smallest value --set accepts"),
@@ -120,21 +140,27 @@ const std::vector<TableSpec>& tables() {
         keyOf("integer", Type::Bool, "false", "a whole number"),
         keyOf("help", Type::String, "", "what it means")},
        {}},
-      {"sets", "particle sets, made in the order written (their particles are numbered in that order)",
+      {"sets",
+       "particle sets, made in the order written (their particles are numbered in that order)",
        true, setKeys(), kindsOf(setKinds())},
       {"forces", "forces, summed in the order written", true, forceKeys(), kindsOf(forceKinds())},
       {"colliders", "colliders, applied in the order written after every step", true,
        colliderKeys(), kindsOf(colliderKinds())},
-      {"solver", "how the scene is stepped",
+      {"solver",
+       "how the scene is stepped",
        false,
        {choiceOf("integrator", integratorNames(), "numerical integrator (thesis 3.3)"),
-        number("dt", "0.0333333333333333", 1e-6, 1, "s", "largest solver step; frames are split into equal steps no larger")},
+        number("dt", "0.0333333333333333", 1e-6, 1, "s",
+               "largest solver step; frames are split into equal steps no larger")},
        {}},
-      {"look", "how the scene is drawn",
+      {"look",
+       "how the scene is drawn",
        false,
        {choiceOf("view", {"orbit", "rope-swing", "charges-axis"},
-                 "the view: 'orbit' draws every set by its style under an orbiting camera; others are named components"),
-        number("size", "100", 1e-9, kInf, "length", "the scene's size: framing, arrow lengths, the error measure"),
+                 "the view: 'orbit' draws every set by its style under an orbiting camera; others "
+                 "are named components"),
+        number("size", "100", 1e-9, kInf, "length",
+               "the scene's size: framing, arrow lengths, the error measure"),
         keyOf("target", Type::Vec3, "[0, 0, 0]", "orbit: the point looked at"),
         number("distance", "2", 0, kInf, "sizes", "orbit: camera distance, in units of `size`"),
         number("azimuth", "30", -kInf, kInf, "degrees", "orbit: start angle about y"),
@@ -144,9 +170,11 @@ const std::vector<TableSpec>& tables() {
         number("ground_y", "0", -kInf, kInf, "length", "orbit: the ground's height"),
         keyOf("background", Type::Color, "[0.08, 0.09, 0.12, 1]", "orbit: background colour")},
        {}},
-      {"accuracy", "how the scene measures its error (`--tolerance`, `opensim bench demos`)",
+      {"accuracy",
+       "how the scene measures its error (`--tolerance`, `opensim bench demos`)",
        false,
-       {choiceOf("measure", {"deviation"}, "deviation: max particle distance from a fine RK4 run, divided by look.size"),
+       {choiceOf("measure", {"deviation"},
+                 "deviation: max particle distance from a fine RK4 run, divided by look.size"),
         keyOf("size_name", Type::String, "the scene's size", "what look.size is, for reports"),
         number("tolerance", "0.001", 1e-12, 1, "", "the error the default solver keeps")},
        {}},
@@ -174,20 +202,30 @@ std::string jsonString(const std::string& s) {
 std::string jsonType(const KeySpec& k) {
   const std::string number = R"({"type": ["number", "string"]})";
   switch (k.type) {
-    case Type::Number: return R"("type": ["number", "string"])";
-    case Type::Integer: return R"("type": ["integer", "string"])";
-    case Type::Bool: return R"("type": "boolean")";
-    case Type::String: return R"("type": "string")";
+    case Type::Number:
+      return R"("type": ["number", "string"])";
+    case Type::Integer:
+      return R"("type": ["integer", "string"])";
+    case Type::Bool:
+      return R"("type": "boolean")";
+    case Type::String:
+      return R"("type": "string")";
     case Type::Choice: {
       std::string e;
       for (const auto& c : k.choices) e += (e.empty() ? "" : ", ") + jsonString(c);
       return R"("enum": [)" + e + "]";
     }
-    case Type::Vec3: return R"("type": "array", "minItems": 3, "maxItems": 3, "items": )" + number;
-    case Type::Color: return R"("type": "array", "minItems": 3, "maxItems": 4, "items": {"type": "number", "minimum": 0, "maximum": 1})";
-    case Type::Integers: return R"("type": "array", "items": {"type": "integer"})";
-    case Type::Numbers: return R"("type": "array", "items": )" + number;
-    case Type::Points: return R"("type": "array", "items": {"type": "array", "minItems": 3, "maxItems": 3, "items": )" + number + "}";
+    case Type::Vec3:
+      return R"("type": "array", "minItems": 3, "maxItems": 3, "items": )" + number;
+    case Type::Color:
+      return R"("type": "array", "minItems": 3, "maxItems": 4, "items": {"type": "number", "minimum": 0, "maximum": 1})";
+    case Type::Integers:
+      return R"("type": "array", "items": {"type": "integer"})";
+    case Type::Numbers:
+      return R"("type": "array", "items": )" + number;
+    case Type::Points:
+      return R"("type": "array", "items": {"type": "array", "minItems": 3, "maxItems": 3, "items": )" +
+             number + "}";
   }
   return "";
 }
@@ -231,7 +269,8 @@ std::string jsonTable(const TableSpec& t, const std::string& indent) {
     for (const auto& kind : t.kinds) {
       Keys keys = t.keysFor(kind.name);
       keys.front().choices = {kind.name};  // `kind` is this one
-      variants += (variants.empty() ? "" : ",\n") + indent + "  " + jsonObject(keys, indent + "    ");
+      variants +=
+          (variants.empty() ? "" : ",\n") + indent + "  " + jsonObject(keys, indent + "    ");
     }
     entry = "{\"oneOf\": [\n" + variants + "]}";
   }
@@ -244,19 +283,23 @@ std::string jsonTable(const TableSpec& t, const std::string& indent) {
 
 std::string jsonSchema() {
   std::string props = jsonProperties(topLevelKeys(), "    ");
-  for (const auto& t : tables()) props += ",\n    " + jsonString(t.name) + ": " + jsonTable(t, "    ");
-  props += ",\n    \"overrides\": {\"type\": \"object\", \"description\": "
-           "\"values replacing those of the included scene, by the same paths\"}";
+  for (const auto& t : tables())
+    props += ",\n    " + jsonString(t.name) + ": " + jsonTable(t, "    ");
+  props +=
+      ",\n    \"overrides\": {\"type\": \"object\", \"description\": "
+      "\"values replacing those of the included scene, by the same paths\"}";
   return "{\n  \"$schema\": \"https://json-schema.org/draft/2020-12/schema\",\n"
          "  \"title\": \"OpenSIM scene\",\n  \"type\": \"object\",\n"
-         "  \"additionalProperties\": false,\n  \"properties\": {\n" + props + "\n  }\n}\n";
+         "  \"additionalProperties\": false,\n  \"properties\": {\n" +
+         props + "\n  }\n}\n";
 }
 
 namespace {
 std::string markdownKeys(const Keys& keys) {
-  std::string out = "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
+  std::string out =
+      "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
   for (const auto& k : keys) {
-    std::string def = k.required()           ? "required"
+    std::string def = k.required()            ? "required"
                       : k.defaultText.empty() ? "`\"\"`"
                                               : "`" + k.defaultText + "`";
     out += "| `" + k.key + "` | " + typeName(k.type) + " | " + k.unit + " | " + def + " | " +

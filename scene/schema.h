@@ -15,16 +15,16 @@
 namespace opensim::scene {
 
 enum class Type {
-  Number,      // a float, or a string expression of the [params] (muParser), e.g. "2*ks"
-  Integer,     // a whole number (expressions allowed, must evaluate to a whole number)
+  Number,   // a float, or a string expression of the [params] (muParser), e.g. "2*ks"
+  Integer,  // a whole number (expressions allowed, must evaluate to a whole number)
   Bool,
-  String,      // free text, a file name or an expression of particle variables
-  Choice,      // one of `choices`
-  Vec3,        // [x, y, z] (each a Number)
-  Color,       // [r, g, b] or [r, g, b, a], each in [0, 1]
-  Integers,    // [i, j, ...]
-  Points,      // [[x, y, z], ...]
-  Numbers,     // [a, b, ...]
+  String,    // free text, a file name or an expression of particle variables
+  Choice,    // one of `choices`
+  Vec3,      // [x, y, z] (each a Number)
+  Color,     // [r, g, b] or [r, g, b, a], each in [0, 1]
+  Integers,  // [i, j, ...]
+  Points,    // [[x, y, z], ...]
+  Numbers,   // [a, b, ...]
 };
 const char* typeName(Type type);
 
@@ -44,10 +44,9 @@ struct KeySpec {
 };
 using Keys = std::vector<KeySpec>;
 
-KeySpec number(std::string key, std::string defaultText, double min, double max,
-               std::string unit, std::string help);
-KeySpec integer(std::string key, std::string defaultText, double min, double max,
-                std::string help);
+KeySpec number(std::string key, std::string defaultText, double min, double max, std::string unit,
+               std::string help);
+KeySpec integer(std::string key, std::string defaultText, double min, double max, std::string help);
 KeySpec keyOf(std::string key, Type type, std::string defaultText, std::string help);
 KeySpec choiceOf(std::string key, std::vector<std::string> choices, std::string help);
 
@@ -58,10 +57,10 @@ struct Kind {
 };
 
 struct TableSpec {
-  std::string name;   // "solver", or "forces" for [forces.NAME]
+  std::string name;  // "solver", or "forces" for [forces.NAME]
   std::string help;
-  bool named = false;  // entries [name.ENTRY], each a table
-  Keys keys;           // common keys (with kinds: besides `kind`)
+  bool named = false;       // entries [name.ENTRY], each a table
+  Keys keys;                // common keys (with kinds: besides `kind`)
   std::vector<Kind> kinds;  // empty: no `kind` key
   // The keys valid for an entry of `kind` (common ones first); kind "" = the common ones.
   Keys keysFor(const std::string& kind) const;

@@ -253,16 +253,18 @@ std::optional<SurfaceHit> TriangleCollider::firstContact(const StepPath& path, d
   // look again from the other side.
   for (int crossing = 0; crossing < 3; ++crossing) {
     const double d0 = d.at(from);
-    const double side = d0 > tol ? 1.0 : d0 < -tol ? -1.0
-                                     : d.slope(from) != 0.0 ? d.slope(from)
-                                                            : -d.curvature(from);
+    const double side = d0 > tol               ? 1.0
+                        : d0 < -tol            ? -1.0
+                        : d.slope(from) != 0.0 ? d.slope(from)
+                                               : -d.curvature(from);
     if (side == 0.0) return std::nullopt;
     const Cubic oriented = side > 0.0 ? d : d.flipped();
     const auto t = firstEntry(oriented, from, path.h, tol);
     if (!t) return std::nullopt;
     const Eigen::Vector3d point = path.position(*t);
-    const bool inside = test == InsideTest::EdgeFunctions ? triangle.contains(point, tolerance)
-                                                          : triangle.containsByArea(point, tolerance);
+    const bool inside = test == InsideTest::EdgeFunctions
+                            ? triangle.contains(point, tolerance)
+                            : triangle.containsByArea(point, tolerance);
     if (inside) {
       if (side > 0.0) return SurfaceHit{*t, plane};
       return SurfaceHit{*t, Plane(-plane.n, -plane.k)};
@@ -276,8 +278,8 @@ MeshCollider::MeshCollider(const Mesh& mesh, double restitution)
     : Collider(restitution, "MeshCollider") {
   mesh.validate();
   for (const auto& t : mesh.triangles) {
-    triangles_.emplace_back(
-        Triangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]), restitution);
+    triangles_.emplace_back(Triangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]),
+                            restitution);
     for (int c = 0; c < 3; ++c) bounds_.extend(mesh.vertices[t[c]]);
   }
 }
@@ -289,7 +291,8 @@ std::optional<SurfaceHit> MeshCollider::firstContact(const StepPath& path, doubl
   box.extend(path.c[0] + path.c[1] * h / 3.0);
   box.extend(path.c[0] + (2.0 * path.c[1] * h + path.c[2] * h * h) / 3.0);
   box.extend(path.position(h));
-  const double pad = 1e-9 * (1.0 + box.max().cwiseAbs().maxCoeff() + box.min().cwiseAbs().maxCoeff());
+  const double pad =
+      1e-9 * (1.0 + box.max().cwiseAbs().maxCoeff() + box.min().cwiseAbs().maxCoeff());
   box.min().array() -= pad;
   box.max().array() += pad;
   if (!box.intersects(bounds_)) return std::nullopt;
@@ -344,7 +347,8 @@ int ColliderList::apply(ParticleSystem& system, const Eigen::Matrix3Xd& xBefore,
       const Plane& surface = hit->surface;
       if (count == kMaxContactsPerStep) {  // a bounded number of contacts: stop here
         path = StepPath{{path.position(hit->t), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
-                         Eigen::Vector3d::Zero()}, h};
+                         Eigen::Vector3d::Zero()},
+                        h};
         stopped = true;
         break;
       }
@@ -376,7 +380,8 @@ int ColliderList::apply(ParticleSystem& system, const Eigen::Matrix3Xd& xBefore,
     if (count == 0) continue;
     responses += count;
     xs.col(i) = path.position(h);
-    Eigen::Vector3d v = stopped ? Eigen::Vector3d::Zero() : Eigen::Vector3d(path.velocity(h) - shift);
+    Eigen::Vector3d v =
+        stopped ? Eigen::Vector3d::Zero() : Eigen::Vector3d(path.velocity(h) - shift);
     for (int r = 0; r < restedCount && !stopped; ++r) v -= restedOn[r].dot(v) * restedOn[r];
     vs.col(i) = v;
   }

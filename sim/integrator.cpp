@@ -26,10 +26,17 @@ constexpr std::array<IntegratorFacts, 8> kFacts = {{
     {Integrator::RK4, "rk4", {}, 4, 4, false, false, 0.5, 2.828427, 2.950853},
     {Integrator::SymplecticEuler, "symplectic-euler", {}, 1, 1, true, false, 1.0, 2.0, 1.809975},
     {Integrator::VelocityVerlet, "velocity-verlet", {}, 2, 2, true, false, 0.5, 2.0, 1.843512},
-    {Integrator::Dopri5, "dopri5", {"dormand-prince"}, 5, 6, false, true, 0.5, 0.997189,
-     2.681407},
-    {Integrator::ImplicitEuler, "implicit-euler", {"backward-euler"}, 1, 1, true, false, 1.0,
-     kUnbounded, kUnbounded},
+    {Integrator::Dopri5, "dopri5", {"dormand-prince"}, 5, 6, false, true, 0.5, 0.997189, 2.681407},
+    {Integrator::ImplicitEuler,
+     "implicit-euler",
+     {"backward-euler"},
+     1,
+     1,
+     true,
+     false,
+     1.0,
+     kUnbounded,
+     kUnbounded},
 }};
 
 constexpr std::array<Integrator, 8> kAll = [] {
@@ -44,7 +51,8 @@ std::string validNames() {
     names += (names.empty() ? "" : ", ") + std::string(f.name);
     for (std::string_view alias : f.aliases)
       if (!alias.empty())
-        aliases += (aliases.empty() ? "" : ", ") + std::string(alias) + " for " + std::string(f.name);
+        aliases +=
+            (aliases.empty() ? "" : ", ") + std::string(alias) + " for " + std::string(f.name);
   }
   return names + " (also " + aliases + ")";
 }

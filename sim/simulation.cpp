@@ -52,14 +52,16 @@ std::string blowUpMessage(Integrator method, int particle, const Eigen::Vector3d
     if (m == method || !(other > limit)) continue;
     std::ostringstream item;
     item << name(m) << " (stable to omega h = ";
-    if (std::isinf(other)) item << "any";
-    else item << other;
+    if (std::isinf(other))
+      item << "any";
+    else
+      item << other;
     item << ")";
     others += (others.empty() ? "" : ", ") + item.str();
   }
   if (!others.empty())
-    msg << ", or an integrator stable at larger steps than " << name(method) << " (omega h <= "
-        << limit << " on a damped oscillator, zeta = 0.1): " << others;
+    msg << ", or an integrator stable at larger steps than " << name(method)
+        << " (omega h <= " << limit << " on a damped oscillator, zeta = 0.1): " << others;
   msg << "; or check for coincident particles under a pairwise force";
   return msg.str();
 }

@@ -153,9 +153,10 @@ int main(int argc, char** argv) {
   // Under load the wall time also counts the time this process waited for a core. The FLIP
   // map is filtered in strips on every core, so its CPU column is the calling thread's
   // share only; the pixel tier and SSIM run on one thread.
-  std::printf("\n%dx%d pair, load average %.1f on %u cores (wall / CPU of the calling thread; "
-              "FLIP strips on every core):\n",
-              kW, kH, load[0], std::thread::hardware_concurrency());
+  std::printf(
+      "\n%dx%d pair, load average %.1f on %u cores (wall / CPU of the calling thread; "
+      "FLIP strips on every core):\n",
+      kW, kH, load[0], std::thread::hardware_concurrency());
   for (const char* n :
        {"BM_Compare_Pixel", "BM_Compare_FLIP", "BM_Compare_SSIM", "BM_LoadAndCompare_FLIP"}) {
     std::printf("  %-24s %8.2f / %6.2f ms\n", n + 3, get(n), get(n, true));

@@ -75,8 +75,9 @@ int main(int argc, char** argv) {
     for (int f = 0; f < 30; ++f) source.render(f, draw);
     firstSecond = std::min(firstSecond, seconds(t));
   }
-  std::printf("rope: load %.3f ms, first second rendered %.1f ms: load = %.2f %% of it (must be < 5 %%)\n",
-              load * 1e3, firstSecond * 1e3, 100 * load / firstSecond);
+  std::printf(
+      "rope: load %.3f ms, first second rendered %.1f ms: load = %.2f %% of it (must be < 5 %%)\n",
+      load * 1e3, firstSecond * 1e3, 100 * load / firstSecond);
 
   // 2. Scene against listing, interleaved; 30000 frames a round (1000 s of simulated time).
   constexpr int kFrames = 30000;
@@ -97,9 +98,10 @@ int main(int argc, char** argv) {
       for (int f = 0; f < kFrames; ++f) listing->step(1.0 / 30);
       listingBest = std::min(listingBest, seconds(t));
     }
-    std::printf("%s stepping: scene %.0f frames/s, C++ listing %.0f frames/s: scene/listing "
-                "time = %.3f (must be within 1.05; best of %d interleaved rounds)\n",
-                c.name, kFrames / sceneBest, kFrames / listingBest, sceneBest / listingBest, rounds);
+    std::printf(
+        "%s stepping: scene %.0f frames/s, C++ listing %.0f frames/s: scene/listing "
+        "time = %.3f (must be within 1.05; best of %d interleaved rounds)\n",
+        c.name, kFrames / sceneBest, kFrames / listingBest, sceneBest / listingBest, rounds);
   }
   return 0;
 }

@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "render/image/compare_fastmath.h"
-#include "render/image/flip.h"
 #include "render/image/compare_pixels.h"
+#include "render/image/flip.h"
 #include "render/image/ssim.h"
 
 namespace opensim::image {

@@ -20,7 +20,9 @@ inline constexpr int kMaxTaps = 511;     // kernels up to radius 255
 inline constexpr int kStripWidth = 256;  // columns per strip; a multiple of every block
 
 // Strips of kStripWidth columns covering `width`.
-inline int stripCount(int width) { return (width + kStripWidth - 1) / kStripWidth; }
+inline int stripCount(int width) {
+  return (width + kStripWidth - 1) / kStripWidth;
+}
 
 // For j < m <= 4: out[j][i] = sum over k < taps of w[j][k] * src[k][i], for i < n.
 // Works in blocks of up to 64 columns, so it reads src[k][i] and writes out[j][i] up to

@@ -1,9 +1,9 @@
 #include "render/image/image.h"
 
-#include "base/output_file.h"
-
 #include <algorithm>
 #include <system_error>
+
+#include "base/output_file.h"
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -38,7 +38,8 @@ Image loadImage(const std::filesystem::path& path) {
                      " a side, 8192x8192 in all)");
   }
   if (stbi_is_16_bit(path.c_str())) {
-    throw ImageError(path.string() + ": 16 bits per channel; only 8-bit images are read "
+    throw ImageError(path.string() +
+                     ": 16 bits per channel; only 8-bit images are read "
                      "(convert it, e.g. with convert -depth 8)");
   }
   stbi_uc* data = stbi_load(path.c_str(), &w, &h, &channels, 4);

@@ -57,15 +57,16 @@ std::vector<std::uint8_t> withTextChunks(std::span<const std::uint8_t> png,
   if (std::memcmp(&png[ihdr + 4], "IHDR", 4) != 0) throw ImageError("PNG does not start with IHDR");
   std::vector<std::uint8_t> out(png.begin(), png.begin() + std::ptrdiff_t(afterIhdr));
   for (const auto& c : chunks) {
-    const bool keywordOk =
-        !c.keyword.empty() && c.keyword.size() <= 79 && c.keyword.front() != ' ' &&
-        c.keyword.back() != ' ' &&
-        std::all_of(c.keyword.begin(), c.keyword.end(), [](char ch) {
-          const auto u = static_cast<unsigned char>(ch);
-          return (u >= 32 && u <= 126) || u >= 161;
-        });
-    if (!keywordOk) throw ImageError("tEXt keyword '" + c.keyword + "': expected 1-79 printable characters");
-    if (c.text.find('\0') != std::string::npos) throw ImageError("tEXt " + c.keyword + ": text holds a NUL byte");
+    const bool keywordOk = !c.keyword.empty() && c.keyword.size() <= 79 &&
+                           c.keyword.front() != ' ' && c.keyword.back() != ' ' &&
+                           std::all_of(c.keyword.begin(), c.keyword.end(), [](char ch) {
+                             const auto u = static_cast<unsigned char>(ch);
+                             return (u >= 32 && u <= 126) || u >= 161;
+                           });
+    if (!keywordOk)
+      throw ImageError("tEXt keyword '" + c.keyword + "': expected 1-79 printable characters");
+    if (c.text.find('\0') != std::string::npos)
+      throw ImageError("tEXt " + c.keyword + ": text holds a NUL byte");
     std::vector<std::uint8_t> body = {'t', 'E', 'X', 't'};
     body.insert(body.end(), c.keyword.begin(), c.keyword.end());
     body.push_back(0);
@@ -98,8 +99,8 @@ std::vector<TextChunk> readTextChunks(std::span<const std::uint8_t> png) {
 void writePngWithText(const std::filesystem::path& path, const Image& image,
                       const std::vector<TextChunk>& chunks) {
   const std::string png = encodePng(image, path.string());
-  const auto bytes = withTextChunks(
-      {reinterpret_cast<const std::uint8_t*>(png.data()), png.size()}, chunks);
+  const auto bytes =
+      withTextChunks({reinterpret_cast<const std::uint8_t*>(png.data()), png.size()}, chunks);
   writePngBytes(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()});
 }
 

@@ -1,9 +1,9 @@
 #include "render/image/report.h"
 
-#include "base/output_file.h"
-
 #include <sstream>
 #include <system_error>
+
+#include "base/output_file.h"
 
 namespace opensim::image {
 
@@ -40,8 +40,8 @@ std::string figure(const fs::path& dir, const std::string& file, const Image& im
   const std::string png = encodePng(img, (dir / file).string());
   writePngBytes(dir / file, png);
   return "<figure><img alt=\"" + escapeHtml(caption) + "\" src=\"data:image/png;base64," +
-         base64(png) + "\"><figcaption>" + escapeHtml(caption) + " (<a href=\"" +
-         escapeHtml(file) + "\">" + escapeHtml(file) + "</a>)</figcaption></figure>";
+         base64(png) + "\"><figcaption>" + escapeHtml(caption) + " (<a href=\"" + escapeHtml(file) +
+         "\">" + escapeHtml(file) + "</a>)</figcaption></figure>";
 }
 
 std::string fileStem(const std::string& name) {

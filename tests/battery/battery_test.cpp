@@ -46,10 +46,14 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
        it.increment(ec)) {
     const auto status = it->symlink_status();
     const std::string name = fs::relative(it->path(), dir).string();
-    if (fs::is_symlink(status)) files[name] = "link:" + fs::read_symlink(it->path()).string();
-    else if (fs::is_regular_file(status)) files[name] = read(it->path());
-    else if (fs::is_directory(status)) files[name] = "dir";
-    else files[name] = "special";
+    if (fs::is_symlink(status))
+      files[name] = "link:" + fs::read_symlink(it->path()).string();
+    else if (fs::is_regular_file(status))
+      files[name] = read(it->path());
+    else if (fs::is_directory(status))
+      files[name] = "dir";
+    else
+      files[name] = "special";
   }
   return files;
 }
@@ -68,7 +72,8 @@ img::Image picture(int w, int h, int shift) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       auto* p = im.pixel(x, y);
-      p[0] = static_cast<std::uint8_t>((x * 7 + shift) & 255), p[1] = static_cast<std::uint8_t>(y * 9);
+      p[0] = static_cast<std::uint8_t>((x * 7 + shift) & 255),
+      p[1] = static_cast<std::uint8_t>(y * 9);
       p[2] = static_cast<std::uint8_t>((x + y) * 3), p[3] = 255;
     }
   return im;
@@ -129,8 +134,8 @@ std::vector<std::string> expand(const std::vector<std::string>& args, const fs::
 }
 
 std::vector<Case> optionCases() {
-  const std::vector<std::string> r{"render", "charges", "--out", "{D}/out", "--width", "64",
-                                   "--height", "48", "--seconds", "0.1"};
+  const std::vector<std::string> r{"render", "charges",  "--out", "{D}/out",   "--width",
+                                   "64",     "--height", "48",    "--seconds", "0.1"};
   const auto render = [&](std::vector<std::string> extra) {
     std::vector<std::string> a = r;
     a.insert(a.end(), extra.begin(), extra.end());
@@ -186,10 +191,14 @@ std::vector<Case> optionCases() {
       {"ToleranceOtherDemo", rope({"--tolerance", "cloth=1e-3"}), 2, "not being rendered"},
       {"WaterBorderParticle",
        {"render", "water", "--out", "{D}/out", "--seconds", "0.1", "--set", "particle=31"},
-       2, "border"},
+       2,
+       "border"},
       {"ShadersMissing", render({"--shaders", "{D}/no_shaders"}), 2, "opensim:"},
-      {"OutIsAFile", {"render", "charges", "--out", "{D}/text.txt", "--seconds", "0.1",
-                      "--width", "64", "--height", "48"}, 2, "opensim:"},
+      {"OutIsAFile",
+       {"render", "charges", "--out", "{D}/text.txt", "--seconds", "0.1", "--width", "64",
+        "--height", "48"},
+       2,
+       "opensim:"},
       {"ListUnknownDemo", {"list", "--params", "nosuch"}, 2, "nosuch"},
       {"CompareMissingExpected", {"compare", "{D}/none.png", "{D}/b.png"}, 2, "none.png"},
       {"CompareMissingActual", {"compare", "{D}/a.png", "{D}/none.png"}, 2, "none.png"},
@@ -250,8 +259,8 @@ INSTANTIATE_TEST_SUITE_P(Battery, OptionCase, ::testing::ValuesIn(optionCases())
 
 std::vector<std::string> smallRender(const std::string& demo, const fs::path& out,
                                      const std::string& seconds = "0.2") {
-  return {"render", demo, "--out", out.string(), "--width", "64", "--height", "48",
-          "--seconds", seconds, "--stills", "0"};
+  return {"render",   demo, "--out",     out.string(), "--width",  "64",
+          "--height", "48", "--seconds", seconds,      "--stills", "0"};
 }
 
 TEST_F(Battery, ListJsonAndVersion) {
@@ -335,10 +344,9 @@ TEST_F(Battery, FullDiskCompareDiffKeepsTheOldDiff) {
   img::writePngAtomic(disk.dir / "diff.png", picture(8, 8, 3));
   const std::string old = read(disk.dir / "diff.png");
   const long limit = disk.fill();
-  const ChildResult r = runProgram(
-      {"compare", (root / "a.png").string(), (root / "b.png").string(), "--diff",
-       (disk.dir / "diff.png").string()},
-      {.fileSizeLimit = limit});
+  const ChildResult r = runProgram({"compare", (root / "a.png").string(), (root / "b.png").string(),
+                                    "--diff", (disk.dir / "diff.png").string()},
+                                   {.fileSizeLimit = limit});
   EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
   expectPrefixed(r.err, "full diff");
   EXPECT_EQ(read(disk.dir / "diff.png"), old);
@@ -352,10 +360,9 @@ TEST_F(Battery, FullDiskReportKeepsTheOldPage) {
   fs::create_directories(disk.dir / "report");
   writeText(disk.dir / "report" / "index.html", "<p>old report</p>");
   const long limit = disk.fill();
-  const ChildResult r = runProgram(
-      {"compare", (root / "a.png").string(), (root / "b.png").string(), "--report",
-       (disk.dir / "report").string()},
-      {.fileSizeLimit = limit});
+  const ChildResult r = runProgram({"compare", (root / "a.png").string(), (root / "b.png").string(),
+                                    "--report", (disk.dir / "report").string()},
+                                   {.fileSizeLimit = limit});
   EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
   EXPECT_EQ(read(disk.dir / "report" / "index.html"), "<p>old report</p>");
 }
@@ -370,8 +377,8 @@ void interruptedRerender(int signalNumber, int expectedExit) {
   ASSERT_NE(index.find("rope.mp4"), std::string::npos);
   // Long enough to be interrupted mid-run; the signal comes with the first progress line.
   std::vector<std::string> args = smallRender("rope", out, "60");
-  r = runProgram(args, {.timeoutSeconds = 60, .sendSignal = signalNumber,
-                        .signalWhen = "opensim: rope: "});
+  r = runProgram(
+      args, {.timeoutSeconds = 60, .sendSignal = signalNumber, .signalWhen = "opensim: rope: "});
   EXPECT_EQ(r.exitCode, expectedExit) << r.err;
   EXPECT_FALSE(r.timedOut);
   expectPrefixed(r.err, "interrupt");
@@ -383,18 +390,22 @@ void interruptedRerender(int signalNumber, int expectedExit) {
   fs::remove_all(out);
 }
 
-TEST_F(Battery, SigintKeepsThePreviousVideoAndExits130) { interruptedRerender(SIGINT, 130); }
-TEST_F(Battery, SigtermKeepsThePreviousVideoAndExits143) { interruptedRerender(SIGTERM, 143); }
+TEST_F(Battery, SigintKeepsThePreviousVideoAndExits130) {
+  interruptedRerender(SIGINT, 130);
+}
+TEST_F(Battery, SigtermKeepsThePreviousVideoAndExits143) {
+  interruptedRerender(SIGTERM, 143);
+}
 
 TEST_F(Battery, SigintWithinOneLongFrameIsHonouredBetweenSubSteps) {
   // reconstruction at dt = 1e-6 and timelapse 100: millions of sub-steps in the first frame.
   const fs::path out = root / "substeps";
   const auto started = std::chrono::steady_clock::now();
   std::thread([] {}).join();
-  const ChildResult r =
-      runProgram({"render", "reconstruction", "--out", out.string(), "--width", "64", "--height",
-                  "48", "--seconds", "1", "--set", "dt=1e-6", "--set", "timelapse=100"},
-                 {.timeoutSeconds = 60, .sendSignal = SIGINT, .signalWhen = "opensim: reconstruction: 0/"});
+  const ChildResult r = runProgram(
+      {"render", "reconstruction", "--out", out.string(), "--width", "64", "--height", "48",
+       "--seconds", "1", "--set", "dt=1e-6", "--set", "timelapse=100"},
+      {.timeoutSeconds = 60, .sendSignal = SIGINT, .signalWhen = "opensim: reconstruction: 0/"});
   EXPECT_EQ(r.exitCode, 130) << r.err;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 40);
   EXPECT_FALSE(fs::exists(out / "reconstruction" / "reconstruction.mp4"));
@@ -431,7 +442,8 @@ TEST_F(Battery, ASymlinkPlantedAtAnOutputIsNeverFollowed) {
 
 // Assets with one file replaced, through $OPENSIM_ASSETS.
 fs::path assetsWith(const std::string& relative, const std::string& content) {
-  const fs::path dir = Battery::root / ("assets_" + std::to_string(std::hash<std::string>{}(relative + content)));
+  const fs::path dir =
+      Battery::root / ("assets_" + std::to_string(std::hash<std::string>{}(relative + content)));
   fs::remove_all(dir);
   fs::copy(OPENSIM_ASSETS_DIR, dir, fs::copy_options::recursive);
   writeText(dir / relative, content);
@@ -448,8 +460,9 @@ std::string editedAse(const std::string& from, const std::string& to) {
 void expectAssetError(const fs::path& assets, const std::string& demo, const std::string& says) {
   const fs::path out = Battery::root / "asset_out";
   fs::remove_all(out);
-  const ChildResult r = runProgram(smallRender(demo, out, "0.1"),
-                                   {.timeoutSeconds = 30, .environment = {"OPENSIM_ASSETS=" + assets.string()}});
+  const ChildResult r =
+      runProgram(smallRender(demo, out, "0.1"),
+                 {.timeoutSeconds = 30, .environment = {"OPENSIM_ASSETS=" + assets.string()}});
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(r.signal, 0);
   EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
@@ -460,7 +473,8 @@ void expectAssetError(const fs::path& assets, const std::string& demo, const std
 }
 
 TEST_F(Battery, AseVertexIndexFarPastItsCountIsAnErrorNamingTheLine) {
-  expectAssetError(assetsWith("meshes/cloth_grid.ase", editedAse("*MESH_VERTEX 1\t", "*MESH_VERTEX 2000000000000\t")),
+  expectAssetError(assetsWith("meshes/cloth_grid.ase",
+                              editedAse("*MESH_VERTEX 1\t", "*MESH_VERTEX 2000000000000\t")),
                    "cloth", "line");
 }
 
@@ -487,9 +501,9 @@ TEST_F(Battery, AnUnreadableTextureIsAnErrorBeforeAnythingIsWritten) {
 // parameters, before drawing the diverged state; it once exited 0 with exploded frames.
 TEST_F(Battery, DivergenceStopsAtTheStepNamingParticleTimeAndParameters) {
   const fs::path out = root / "diverge";
-  const ChildResult r = runProgram({"render", "rope", "--out", out.string(), "--width", "64",
-                                    "--height", "48", "--seconds", "8", "--set", "ks=500",
-                                    "--set", "integrator=euler"});
+  const ChildResult r =
+      runProgram({"render", "rope", "--out", out.string(), "--width", "64", "--height", "48",
+                  "--seconds", "8", "--set", "ks=500", "--set", "integrator=euler"});
   EXPECT_NE(r.exitCode, 0) << "exploded frames reported as success\n" << r.err;
   EXPECT_NE(r.err.find("particle"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("parameters: "), std::string::npos) << r.err;

@@ -24,7 +24,8 @@ ChildResult runProgram(const std::vector<std::string>& args, const ChildOptions&
     ::unsetenv("OPENSIM_SHADERS");
     if (options.fileSizeLimit >= 0) {
       std::signal(SIGXFSZ, SIG_IGN);  // writes past the limit then fail with EFBIG
-      rlimit lim{static_cast<rlim_t>(options.fileSizeLimit), static_cast<rlim_t>(options.fileSizeLimit)};
+      rlimit lim{static_cast<rlim_t>(options.fileSizeLimit),
+                 static_cast<rlim_t>(options.fileSizeLimit)};
       ::setrlimit(RLIMIT_FSIZE, &lim);
     }
     std::vector<char*> argv;

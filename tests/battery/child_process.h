@@ -9,8 +9,8 @@
 namespace opensim::battery {
 
 struct ChildResult {
-  int exitCode = -1;    // -1 when killed by a signal or timed out
-  int signal = 0;       // the signal that ended it (a crash), 0 if it exited
+  int exitCode = -1;  // -1 when killed by a signal or timed out
+  int signal = 0;     // the signal that ended it (a crash), 0 if it exited
   bool timedOut = false;
   std::string out, err;
   double seconds = 0;

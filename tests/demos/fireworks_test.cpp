@@ -97,7 +97,8 @@ INSTANTIATE_TEST_SUITE_P(FrameRates, SteadyFountain, testing::Values(60.0, 24.0)
 TEST(FireworksDemo, TheLookDoesNotDependOnTheFrameRate) {
   // Lifetimes fall per simulated second, so the same solver steps give the same fountain
   // whatever the frame rate: at 30 and 60 fps dt 1/60 gives identical steps, bit for bit.
-  auto at30 = makeFireworks({"dt=0.016666666666666666"}), at60 = makeFireworks({"dt=0.016666666666666666"});
+  auto at30 = makeFireworks({"dt=0.016666666666666666"}),
+       at60 = makeFireworks({"dt=0.016666666666666666"});
   while (at30->time() < 5 - 1e-9) at30->step(1.0 / 30);
   while (at60->time() < 5 - 1e-9) at60->step(1.0 / 60);
   const auto& a = static_cast<const ParticleDemo&>(*at30).simulation();

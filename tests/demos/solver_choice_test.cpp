@@ -2,13 +2,14 @@
 // integrator and sub-steps in `opensim bench demos`'s sweep that keep the demo's own error
 // under its stated tolerance. Changing a demo's physics, measure or tolerance without
 // re-choosing its default fails here (regenerate with `opensim bench demos`).
+#include "demos/solver_choice.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
 
 #include "demos/error_measures.h"
-#include "demos/solver_choice.h"
 #include "sim/integrator.h"
 #include "sim/simulation.h"
 

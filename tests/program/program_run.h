@@ -1,13 +1,13 @@
 // Runs the opensim program as a child process, as a user would, capturing what it prints.
 #pragma once
 
-#include <array>
-#include <filesystem>
-#include <cstdio>
-#include <string>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <gtest/gtest.h>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
 
 namespace opensim::testing {
 

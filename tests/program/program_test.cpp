@@ -1,6 +1,7 @@
 // The opensim program as a user runs it: every demo renders to a playable MP4 and its
 // stills; bad input fails with exit 2 and a message naming the problem; nothing is lost.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cmath>
@@ -8,7 +9,6 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 #include "demos/demo.h"
 #include "render/image/image.h"
@@ -37,8 +37,10 @@ TEST_P(EveryDemo, RendersAPlayableVideoAndItsStills) {
   const fs::path out = freshFolder(name);
   constexpr int kFps = 30;
   constexpr double kSeconds = 0.3;  // 9 frames
-  const ProgramRun r = run("render " + name + " --width 160 --height 96 --fps 30 --seconds 0.3 "
-                    "--stills 0,0.2 --out " + out.string());
+  const ProgramRun r = run("render " + name +
+                           " --width 160 --height 96 --fps 30 --seconds 0.3 "
+                           "--stills 0,0.2 --out " +
+                           out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
 
   const auto video = opensim::render::testing::decodeVideo(out / name / (name + ".mp4"));
@@ -99,8 +101,8 @@ TEST(Program, UnknownDemoListsTheValidOnes) {
 
 TEST(Program, UnknownParameterListsTheValidOnes) {
   const auto& d = od::registry().front();
-  const ProgramRun r = run("render " + d.name + " --set nosuchkey=1 --out " +
-                    freshFolder("badkey").string());
+  const ProgramRun r =
+      run("render " + d.name + " --set nosuchkey=1 --out " + freshFolder("badkey").string());
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("unknown parameter 'nosuchkey'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(d.params.front().key), std::string::npos) << r.output;
@@ -111,7 +113,7 @@ TEST(Program, BadValueNamesTheParameterAndItsRange) {
   const auto& p = d.params.front();
   for (const std::string value : {"abc", "1e300"}) {
     const ProgramRun r = run("render " + d.name + " --set " + p.key + "=" + value + " --out " +
-                      freshFolder("badvalue").string());
+                             freshFolder("badvalue").string());
     EXPECT_EQ(r.exitCode, 2) << value;
     EXPECT_NE(r.output.find("'" + p.key + "'"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(p.rangeText()), std::string::npos) << r.output;
@@ -121,8 +123,10 @@ TEST(Program, BadValueNamesTheParameterAndItsRange) {
 
 TEST(Program, ToleranceChoosesTheSolverAndTheVideoShowsIt) {
   const fs::path out = freshFolder("tolerance");
-  const ProgramRun r = run("render rope --tolerance 1e-5 --seconds 1 --width 96 --height 54 "
-                           "--stills 0.5 --out " + out.string());
+  const ProgramRun r =
+      run("render rope --tolerance 1e-5 --seconds 1 --width 96 --height 54 "
+          "--stills 0.5 --out " +
+          out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   // The sweep's table and its pick ("method substeps dt error cost seconds <- chosen"), then
   // the render with it.
@@ -141,8 +145,10 @@ TEST(Program, ToleranceChoosesTheSolverAndTheVideoShowsIt) {
 
 TEST(Program, ToleranceCanBeGivenPerDemoAndOptionsComeBeforeNames) {
   const fs::path out = freshFolder("tolerance_each");
-  const ProgramRun r = run("render --tolerance rope=1e-5 --tolerance 1e-2 --set ks=30 rope charges "
-                           "--seconds 1 --width 64 --height 36 --no-video --out " + out.string());
+  const ProgramRun r =
+      run("render --tolerance rope=1e-5 --tolerance 1e-2 --set ks=30 rope charges "
+          "--seconds 1 --width 64 --height 36 --no-video --out " +
+          out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("rope's length <= 1e-05"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("span (20) <= 0.01"), std::string::npos) << r.output;
@@ -184,8 +190,8 @@ TEST(Program, MissingAssetNamesTheFileAndTheRegenerateCommandBeforeWritingAnythi
   const fs::path out = freshFolder("missingasset");
   const std::string first = od::registry().front().name;
   const ProgramRun r = run("render " + first + " " + meshDemo->name +
-                        " --width 64 --height 48 --seconds 0.1 --out " + out.string(),
-                    "OPENSIM_ASSETS=/nonexistent/assets");
+                               " --width 64 --height 48 --seconds 0.1 --out " + out.string(),
+                           "OPENSIM_ASSETS=/nonexistent/assets");
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("/nonexistent/assets/meshes/"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("make_assets"), std::string::npos) << r.output;

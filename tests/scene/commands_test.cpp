@@ -1,12 +1,12 @@
 // The scene commands as a user runs them: check, new, render of a file, list --scenes,
 // scene --schema; a bad scene exits 2 with FILE:LINE:COL and leaves the output folder alone.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <sys/wait.h>
 
 #include "tests/scene/scene_test_support.h"
 
@@ -69,9 +69,13 @@ TEST(SceneCommands, ABadSceneExits2WithItsPlacesAndTouchesNothing) {
       "typo", "[colliders.floor]\nkind = \"plane\"\nrestitutoin = 2\n[solver]\ndt = -1\n");
   ProgramRun r = run("check " + bad.string(), dir);
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.output.find(bad.string() + ":3:15: colliders.floor.restitutoin: unknown key; did you mean 'restitution'?"),
-            std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(bad.string() + ":5:6: solver.dt: -1 is out of range"), std::string::npos) << r.output;
+  EXPECT_NE(
+      r.output.find(bad.string() +
+                    ":3:15: colliders.floor.restitutoin: unknown key; did you mean 'restitution'?"),
+      std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(bad.string() + ":5:6: solver.dt: -1 is out of range"), std::string::npos)
+      << r.output;
   // render: the same errors, and the output folder is left as it was.
   fs::create_directories(dir / "out");
   std::ofstream(dir / "out" / "keep.txt") << "mine";
@@ -99,8 +103,10 @@ TEST(SceneCommands, ListShowsTheScenesOfAFolder) {
 
 TEST(SceneCommands, SetReachesADottedKey) {
   const fs::path dir = emptyFolder("set");
-  const ProgramRun r = run("render rope --width 64 --height 48 --seconds 0.1 --no-video --stills 0 "
-                    "--set forces.springs.ks=500 --set sets.rope.count=5", dir);
+  const ProgramRun r =
+      run("render rope --width 64 --height 48 --seconds 0.1 --no-video --stills 0 "
+          "--set forces.springs.ks=500 --set sets.rope.count=5",
+          dir);
   EXPECT_EQ(r.exitCode, 0) << r.output;
   const ProgramRun bad = run("render rope --set forces.springs.ks=abc", dir);
   EXPECT_EQ(bad.exitCode, 2);

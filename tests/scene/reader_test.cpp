@@ -24,7 +24,9 @@ kind = "plane"
 restitution = 0.5
 )";
 
-TEST(SceneReader, AValidSceneHasNoErrors) { EXPECT_EQ(errorsOf("ball", kBall), ""); }
+TEST(SceneReader, AValidSceneHasNoErrors) {
+  EXPECT_EQ(errorsOf("ball", kBall), "");
+}
 
 TEST(SceneReader, EveryErrorOfAFileIsReportedAtOnceWithItsPlace) {
   const std::string text = R"(title = "bad"
@@ -45,15 +47,19 @@ integrator = "rk5"
   const std::string e = errorsOf("bad", text);
   const std::string file = writeScene("bad", text).string();
   // The typo, with the nearest valid key.
-  EXPECT_NE(e.find(file + ":11:15: colliders.floor.restitutoin: unknown key; did you mean 'restitution'?"),
-            std::string::npos) << e;
+  EXPECT_NE(e.find(file +
+                   ":11:15: colliders.floor.restitutoin: unknown key; did you mean 'restitution'?"),
+            std::string::npos)
+      << e;
   // A wrong type: an expression naming no parameter.
   EXPECT_NE(e.find(file + ":5:"), std::string::npos) << e;
   EXPECT_NE(e.find("sets.ball.mass: expression 'heavy'"), std::string::npos) << e;
   // Two numbers where three are needed.
   EXPECT_NE(e.find(file + ":8:5: forces.gravity.g: expected [x, y, z]"), std::string::npos) << e;
   // Out of range, with the range.
-  EXPECT_NE(e.find(file + ":13:6: solver.dt: 5 is out of range; expected [1e-06, 1]"), std::string::npos) << e;
+  EXPECT_NE(e.find(file + ":13:6: solver.dt: 5 is out of range; expected [1e-06, 1]"),
+            std::string::npos)
+      << e;
   // A bad choice, with the nearest valid one.
   EXPECT_NE(e.find("solver.integrator: 'rk5' is not valid"), std::string::npos) << e;
   EXPECT_NE(e.find("did you mean 'rk4'?"), std::string::npos) << e;
@@ -78,7 +84,8 @@ TEST(SceneReader, AMissingRequiredKeyIsNamed) {
 
 TEST(SceneReader, AnExpressionErrorShowsTheColumnOfTheFault) {
   // Column of the value's opening quote is 6; muParser reports the fault at offset 4 ('*').
-  const std::string e = errorsOf("expr", "[params]\nk = { default = 1 }\n[sets.a]\nkind = \"line\"\ncount = \"k +* 2\"\n");
+  const std::string e = errorsOf(
+      "expr", "[params]\nk = { default = 1 }\n[sets.a]\nkind = \"line\"\ncount = \"k +* 2\"\n");
   EXPECT_NE(e.find("expr.toml:5:"), std::string::npos) << e;
   const auto at = e.find("expr.toml:5:");
   const int column = std::stoi(e.substr(at + std::string("expr.toml:5:").size()));
@@ -126,13 +133,15 @@ kind = "coulomb"
 
 TEST(SceneReader, IncludeWithOverridesIsAThreeLineVariant) {
   writeScene("base", kBall);
-  const auto file = writeScene("variant", "include = \"base.toml\"\n[overrides.colliders.floor]\nrestitution = 0.9\n");
+  const auto file = writeScene(
+      "variant", "include = \"base.toml\"\n[overrides.colliders.floor]\nrestitution = 0.9\n");
   sim::Simulation sim;
   SceneSource::read(file).build(sim, testing::assets());
   EXPECT_EQ(sim.colliders().size(), 1);
   EXPECT_EQ(sim.particles().size(), 1);
   // An override of a key the included scene lacks is an error, with the nearest.
-  const auto bad = writeScene("variant_bad", "include = \"base.toml\"\n[overrides.colliders.flor]\nrestitution = 0.9\n");
+  const auto bad = writeScene(
+      "variant_bad", "include = \"base.toml\"\n[overrides.colliders.flor]\nrestitution = 0.9\n");
   try {
     SceneSource::read(bad);
     FAIL() << "accepted an override of a missing key";
@@ -161,7 +170,9 @@ ks = 10
 }
 
 TEST(SceneReader, RandomSetsRepeatWithTheirSeedAndStayInTheirShape) {
-  const std::string text = "[sets.r]\nkind = \"random\"\ncount = 500\nshape = \"sphere\"\nradius = 2\ncentre = [1, 1, 1]\nseed = 3\n";
+  const std::string text =
+      "[sets.r]\nkind = \"random\"\ncount = 500\nshape = \"sphere\"\nradius = 2\ncentre = [1, 1, "
+      "1]\nseed = 3\n";
   sim::Simulation a, b;
   SceneSource::read(writeScene("rand_a", text)).build(a, testing::assets());
   SceneSource::read(writeScene("rand_b", text)).build(b, testing::assets());
@@ -169,13 +180,16 @@ TEST(SceneReader, RandomSetsRepeatWithTheirSeedAndStayInTheirShape) {
   const auto& x = a.particles().positions();
   EXPECT_LE(((x.colwise() - Eigen::Vector3d(1, 1, 1)).colwise().norm()).maxCoeff(), 2.0);
   // Uniform in the ball: the mean radius^3 is half the radius^3 (P(r < s) = (s/R)^3).
-  const Eigen::ArrayXd r3 = (x.colwise() - Eigen::Vector3d(1, 1, 1)).colwise().norm().array().cube();
+  const Eigen::ArrayXd r3 =
+      (x.colwise() - Eigen::Vector3d(1, 1, 1)).colwise().norm().array().cube();
   // Standard error of the mean of a uniform on [0, 8]: 8/sqrt(12 * 500) = 0.10; 4 sigma.
   EXPECT_NEAR(r3.mean(), 4.0, 0.41);
 }
 
 TEST(ExpressionForce, EvaluatesEveryParticleInBulk) {
-  ExpressionForce f({{"-k * x", Place{}, "fx"}, {"m * t", Place{}, "fy"}, {"i + vz", Place{}, "fz"}}, {{"k", 3.0}});
+  ExpressionForce f(
+      {{"-k * x", Place{}, "fx"}, {"m * t", Place{}, "fy"}, {"i + vz", Place{}, "fz"}},
+      {{"k", 3.0}});
   sim::ParticleSystem ps;
   ps.add({1, 0, 0}, {0, 0, 0.5}, 2.0);
   ps.add({-2, 0, 0}, {0, 0, 0}, 4.0);
@@ -186,8 +200,9 @@ TEST(ExpressionForce, EvaluatesEveryParticleInBulk) {
 }
 
 TEST(ExpressionForce, AnUnknownVariableIsAnErrorAtLoad) {
-  EXPECT_THROW(ExpressionForce({{"-k * x", Place{}, "fx"}, {"0", Place{}, "fy"}, {"0", Place{}, "fz"}}, {}),
-               ExpressionError);
+  EXPECT_THROW(
+      ExpressionForce({{"-k * x", Place{}, "fx"}, {"0", Place{}, "fy"}, {"0", Place{}, "fz"}}, {}),
+      ExpressionError);
 }
 
 }  // namespace

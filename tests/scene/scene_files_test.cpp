@@ -37,7 +37,8 @@ TEST(SceneFiles, TheRegistryEntryAndTheFileAreTheSameRun) {
   const DemoInfo& byFile = findDemo(OPENSIM_SOURCE_DIR "/scenes/rope.toml");
   EXPECT_EQ(&byName, &byFile);
   auto a = byName.make({"ks=40"}, Assets::locate());
-  auto b = sceneDemoInfo(OPENSIM_SOURCE_DIR "/scenes/rope.toml").make({"forces.springs.ks=40"}, Assets::locate());
+  auto b = sceneDemoInfo(OPENSIM_SOURCE_DIR "/scenes/rope.toml")
+               .make({"forces.springs.ks=40"}, Assets::locate());
   for (int f = 0; f < 30; ++f) a->step(1.0 / 30), b->step(1.0 / 30);
   EXPECT_EQ(a->simulation().stateHash(), b->simulation().stateHash());
   auto c = byName.make({}, Assets::locate());
@@ -48,9 +49,11 @@ TEST(SceneFiles, TheRegistryEntryAndTheFileAreTheSameRun) {
 TEST(SceneFiles, ListParamsOffersEveryKeyTheSceneSets) {
   const DemoInfo& rope = findDemo("rope");
   auto has = [&](const std::string& key) {
-    return std::any_of(rope.params.begin(), rope.params.end(), [&](auto& p) { return p.key == key; });
+    return std::any_of(rope.params.begin(), rope.params.end(),
+                       [&](auto& p) { return p.key == key; });
   };
-  for (const char* key : {"ks", "integrator", "dt", "forces.springs.kd", "sets.rope.count", "look.size"})
+  for (const char* key :
+       {"ks", "integrator", "dt", "forces.springs.kd", "sets.rope.count", "look.size"})
     EXPECT_TRUE(has(key)) << key;
   EXPECT_THROW(rope.make({"forces.springs.ks=-1"}, Assets::locate()), ParamError);  // its range
 }

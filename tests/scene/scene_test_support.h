@@ -17,7 +17,9 @@ inline std::filesystem::path writeScene(const std::string& name, const std::stri
   return file;
 }
 
-inline std::filesystem::path assets() { return OPENSIM_SOURCE_DIR "/assets"; }
+inline std::filesystem::path assets() {
+  return OPENSIM_SOURCE_DIR "/assets";
+}
 
 // Every error of building `text`, as one string ("" when it builds).
 inline std::string errorsOf(const std::string& name, const std::string& text) {

@@ -88,8 +88,10 @@ TEST(Impact, ReboundSpeedAndApexFollowTheRestitution) {
           const Contact& c = sim.lastContacts()[0];
           ++bounce;
           const double expectedIn = impact * std::pow(alpha, bounce - 1);
-          EXPECT_NEAR(c.speedIn / expectedIn, 1.0, 1e-3) << name(m) << " " << alpha << " " << height;
-          EXPECT_NEAR(c.speedOut / expectedIn, alpha, 1e-3) << name(m) << " " << alpha << " " << height;
+          EXPECT_NEAR(c.speedIn / expectedIn, 1.0, 1e-3)
+              << name(m) << " " << alpha << " " << height;
+          EXPECT_NEAR(c.speedOut / expectedIn, alpha, 1e-3)
+              << name(m) << " " << alpha << " " << height;
           EXPECT_FALSE(c.resting);
           // The apex of the flight after it, from the state after the step (ballistic).
           const auto x = sim.particles().position(0), v = sim.particles().velocity(0);

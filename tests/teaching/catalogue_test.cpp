@@ -1,12 +1,13 @@
 // The catalogue of runs: every render adds its row, also when several run at once into one
 // root, and `opensim runs` lists and queries them.
+#include "demos/catalogue.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <future>
 #include <nlohmann/json.hpp>
 
-#include "demos/catalogue.h"
 #include "tests/program/program_run.h"
 
 namespace fs = std::filesystem;
@@ -32,8 +33,8 @@ TEST(Catalogue, FourRendersAtOnceIntoOneRootLoseNoRow) {
   const demos::Catalogue catalogue(out);
   const auto runs = catalogue.query("SELECT scene, folder FROM runs WHERE replaced = 0");
   EXPECT_EQ(runs.rows.size(), 4u);
-  const auto ks = catalogue.query(
-      "SELECT value FROM parameters WHERE key = 'ks' ORDER BY CAST(value AS REAL)");
+  const auto ks =
+      catalogue.query("SELECT value FROM parameters WHERE key = 'ks' ORDER BY CAST(value AS REAL)");
   ASSERT_EQ(ks.rows.size(), 4u);
   EXPECT_EQ(ks.rows[0][0], "100");
   EXPECT_EQ(ks.rows[3][0], "400");

@@ -1,12 +1,13 @@
 #include "tests/teaching/devtools_pipe.h"
 
-#include <chrono>
-#include <csignal>
 #include <fcntl.h>
 #include <poll.h>
-#include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <stdexcept>
 
 namespace opensim::testing {
 
@@ -24,11 +25,12 @@ HeadlessChromium::HeadlessChromium() {
     const int devnull = ::open("/dev/null", O_WRONLY);
     ::dup2(devnull, 1);
     ::dup2(devnull, 2);
-    const std::string profile = "--user-data-dir=/tmp/opensim_chromium_" + std::to_string(::getpid());
+    const std::string profile =
+        "--user-data-dir=/tmp/opensim_chromium_" + std::to_string(::getpid());
     ::execlp("chromium", "chromium", "--headless", "--no-sandbox", "--disable-gpu",
              "--remote-debugging-pipe", "--autoplay-policy=no-user-gesture-required",
-             "--allow-file-access-from-files", "--no-first-run", "--mute-audio",
-             profile.c_str(), "about:blank", static_cast<char*>(nullptr));
+             "--allow-file-access-from-files", "--no-first-run", "--mute-audio", profile.c_str(),
+             "about:blank", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ::close(in[0]);
@@ -91,7 +93,8 @@ bool HeadlessChromium::waitFor(const std::string& method, double seconds) {
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < deadline) {
-    auto m = readMessage(std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count());
+    auto m = readMessage(
+        std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count());
     if (m.is_null()) return false;
     if (m.contains("method")) {
       events_.push_back(m);

@@ -18,8 +18,8 @@ class HeadlessChromium {
 
   // Sends a command (to the attached page when sessionId is set) and waits for its reply;
   // events that arrive meanwhile are kept in events(). Throws on a protocol error or timeout.
-  nlohmann::json call(const std::string& method, const nlohmann::json& params = nlohmann::json::object(),
-                      bool toPage = true);
+  nlohmann::json call(const std::string& method,
+                      const nlohmann::json& params = nlohmann::json::object(), bool toPage = true);
   // Waits until an event of this name arrives (or the timeout passes: returns false).
   bool waitFor(const std::string& method, double seconds);
   // Opens a page and attaches to it; later calls go to it.

@@ -1,10 +1,10 @@
 // Data export: `--export ply` writes one PLY a frame that assimp (what Blender's and MeshLab's
 // importers agree with) reads back with every particle; `--export csv` the same numbers.
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
 
-#include <assimp/Importer.hpp>
-#include <assimp/scene.h>
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -34,7 +34,8 @@ std::vector<std::vector<double>> readCsv(const fs::path& file) {
 TEST(Export, ClothForOneSecondWritesThirtyPlyFilesAssimpReads) {
   const fs::path out = fs::temp_directory_path() / "opensim_export_test";
   fs::remove_all(out);
-  const std::string common = "render cloth --width 96 --height 64 --seconds 1 --no-video --stills 0 --out ";
+  const std::string common =
+      "render cloth --width 96 --height 64 --seconds 1 --no-video --stills 0 --out ";
   const auto ply = run(common + (out / "ply").string() + " --export ply");
   ASSERT_EQ(ply.exitCode, 0) << ply.output;
   const auto csv = run(common + (out / "csv").string() + " --export csv");

@@ -2,16 +2,17 @@
 // (by file://, so relative links are what is tested), every video becomes playable
 // (readyState >= 2), nothing is logged as an error, KaTeX typeset the equations of the notes,
 // and the screenshot is not blank.
+#include "demos/gallery.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <thread>
 
-#include "demos/gallery.h"
 #include "render/image/image.h"
 #include "tests/program/program_run.h"
 #include "tests/teaching/devtools_pipe.h"
@@ -41,7 +42,8 @@ std::vector<std::uint8_t> base64Decode(const std::string& text) {
 
 TEST(GalleryNotes, EquationsBecomeMathAndCommandsStayCode) {
   const std::string html = demos::notesToHtml(
-      "Text with $a_i^2$ inline.\n\n    f = m a_x\n\nRun it:\n\n    opensim render rope --set ks=2\n");
+      "Text with $a_i^2$ inline.\n\n    f = m a_x\n\nRun it:\n\n    opensim render rope --set "
+      "ks=2\n");
   EXPECT_NE(html.find("<span class=\"math\">a_i^2</span>"), std::string::npos) << html;
   EXPECT_NE(html.find("<div class=\"math display\">\\begin{gathered}f = m a_x"), std::string::npos)
       << html;
@@ -51,12 +53,14 @@ TEST(GalleryNotes, EquationsBecomeMathAndCommandsStayCode) {
 TEST(Gallery, OpensInHeadlessChromiumWithPlayingVideosTypesetNotesAndNoErrors) {
   const fs::path out = fs::temp_directory_path() / "opensim gallery test";  // a space, too
   fs::remove_all(out);
-  const std::string common = "render rope --width 160 --height 96 --seconds 0.5 --stills 0,0.3 --out '" +
-                             out.string() + "'";
+  const std::string common =
+      "render rope --width 160 --height 96 --seconds 0.5 --stills 0,0.3 --out '" + out.string() +
+      "'";
   ASSERT_EQ(run(common + " --set ks=200").exitCode, 0);
   ASSERT_EQ(run(common + " --set ks=400").exitCode, 0);
   ASSERT_EQ(run("render charges --width 160 --height 96 --seconds 0.5 --out '" + out.string() + "'")
-                .exitCode, 0);
+                .exitCode,
+            0);
   const fs::path page = out / "index.html";
   ASSERT_TRUE(fs::exists(page));
   std::ifstream in(page);
@@ -77,30 +81,36 @@ TEST(Gallery, OpensInHeadlessChromiumWithPlayingVideosTypesetNotesAndNoErrors) {
   ASSERT_TRUE(browser.waitFor("Page.loadEventFired", 60)) << "the page did not load";
 
   auto evaluate = [&](const std::string& js) {
-    return browser.call("Runtime.evaluate", {{"expression", js}, {"returnByValue", true}})["result"]["value"];
+    return browser.call("Runtime.evaluate",
+                        {{"expression", js}, {"returnByValue", true}})["result"]["value"];
   };
   nlohmann::json states;
   for (int tries = 0; tries < 100; ++tries) {
     states = evaluate("Array.from(document.querySelectorAll('video')).map(v => v.readyState)");
-    if (std::all_of(states.begin(), states.end(), [](auto& s) { return s.template get<int>() >= 2; }))
+    if (std::all_of(states.begin(), states.end(),
+                    [](auto& s) { return s.template get<int>() >= 2; }))
       break;
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   ASSERT_EQ(states.size(), 3u) << states;
   for (const auto& s : states) EXPECT_GE(s.get<int>(), 2) << "video readyStates " << states;
-  const auto errors = evaluate("Array.from(document.querySelectorAll('video')).filter(v => v.error).length");
+  const auto errors =
+      evaluate("Array.from(document.querySelectorAll('video')).filter(v => v.error).length");
   EXPECT_EQ(errors.get<int>(), 0);
   EXPECT_GT(evaluate("document.querySelectorAll('.katex').length").get<int>(), 2)
       << "the notes' equations typeset";
   EXPECT_EQ(evaluate("document.querySelectorAll('.katex-error').length").get<int>(), 0);
-  EXPECT_EQ(evaluate("Array.from(document.images).filter(i => !i.complete || i.naturalWidth == 0).length")
-                .get<int>(), 0) << "every still loads";
+  EXPECT_EQ(
+      evaluate("Array.from(document.images).filter(i => !i.complete || i.naturalWidth == 0).length")
+          .get<int>(),
+      0)
+      << "every still loads";
 
   const auto shot = browser.call("Page.captureScreenshot", {{"format", "png"}});
   const auto png = base64Decode(shot["data"].get<std::string>());
   const fs::path shotFile = out / "screenshot.png";
-  std::ofstream(shotFile, std::ios::binary).write(reinterpret_cast<const char*>(png.data()),
-                                                  std::streamsize(png.size()));
+  std::ofstream(shotFile, std::ios::binary)
+      .write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
   const image::Image img = image::loadImage(shotFile);
   ASSERT_EQ(img.width, 1280);
   std::set<std::uint32_t> colours;

@@ -17,8 +17,9 @@ namespace {
 TEST(Plots, EnergyIsWrittenPerFrameAndCatalogued) {
   const fs::path out = fs::temp_directory_path() / "opensim_plots_test";
   fs::remove_all(out);
-  const auto r = run("render rope --width 96 --height 64 --seconds 0.2 --stills 0 --plot energy --out " +
-                     out.string());
+  const auto r =
+      run("render rope --width 96 --height 64 --seconds 0.2 --stills 0 --plot energy --out " +
+          out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::ifstream csv(out / "rope" / "rope_energy.csv");
   std::string line;

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <iterator>
+#include <set>
 
 extern "C" {
 #include <libavformat/avformat.h>
@@ -37,8 +37,8 @@ TEST(PngText, ChunksRoundTripWithValidCrcsAndThePictureIntact) {
   fs::create_directories(dir);
   image::Image img(7, 5);
   for (size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = std::uint8_t(i * 37);
-  image::writePngWithText(dir / "a.png", img, {{"Comment", "ks=200\nintegrator=rk4\n"},
-                                               {"Software", "OpenSIM"}});
+  image::writePngWithText(dir / "a.png", img,
+                          {{"Comment", "ks=200\nintegrator=rk4\n"}, {"Software", "OpenSIM"}});
   const auto bytes = readBytes(dir / "a.png");
   const auto chunks = image::readTextChunks(bytes);
   ASSERT_EQ(chunks.size(), 2u);
@@ -48,8 +48,8 @@ TEST(PngText, ChunksRoundTripWithValidCrcsAndThePictureIntact) {
   for (size_t at = 8; at < bytes.size();) {
     const std::uint32_t length = bigEndian(&bytes[at]);
     const uLong crc = crc32(0, &bytes[at + 4], uInt(length + 4));
-    EXPECT_EQ(bigEndian(&bytes[at + 8 + length]), crc) << std::string(bytes.begin() + long(at) + 4,
-                                                                     bytes.begin() + long(at) + 8);
+    EXPECT_EQ(bigEndian(&bytes[at + 8 + length]), crc)
+        << std::string(bytes.begin() + long(at) + 4, bytes.begin() + long(at) + 8);
     at += 12 + length;
   }
   EXPECT_EQ(image::loadImage(dir / "a.png").rgba, img.rgba);
@@ -71,7 +71,8 @@ std::vector<fs::path> runFolders(const fs::path& out) {
   std::vector<fs::path> found;
   for (const auto& e : fs::directory_iterator(out)) {
     const std::string name = e.path().filename().string();
-    if (e.is_directory() && !e.is_symlink() && name.rfind("rope", 0) == 0) found.push_back(e.path());
+    if (e.is_directory() && !e.is_symlink() && name.rfind("rope", 0) == 0)
+      found.push_back(e.path());
   }
   std::sort(found.begin(), found.end());
   return found;
@@ -80,8 +81,8 @@ std::vector<fs::path> runFolders(const fs::path& out) {
 TEST(RunRecord, TwoRunsWithDifferentSettingsBothRemainEachWithItsRecord) {
   const fs::path out = fs::temp_directory_path() / "opensim_run_record_test";
   fs::remove_all(out);
-  const std::string common = "render rope --width 160 --height 96 --seconds 0.2 --stills 0.1 --out " +
-                             out.string();
+  const std::string common =
+      "render rope --width 160 --height 96 --seconds 0.2 --stills 0.1 --out " + out.string();
   ASSERT_EQ(run(common + " --set ks=200").exitCode, 0);
   ASSERT_EQ(run(common + " --set ks=300").exitCode, 0);
   const auto folders = runFolders(out);

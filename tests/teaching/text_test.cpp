@@ -22,8 +22,10 @@ TEST(Font, CoversTheOverlaysCharacters) {
 
 TEST(Font, DecodesUtf8AndReplacesMalformedBytes) {
   EXPECT_EQ(render::decodeUtf8("Δt ω² → x"), U"Δt ω² → x");
-  EXPECT_EQ(render::decodeUtf8("a\xC3"), U"a\uFFFD");        // truncated sequence
-  EXPECT_EQ(render::decodeUtf8("\xFF" "b"), U"\uFFFDb");     // not a lead byte
+  EXPECT_EQ(render::decodeUtf8("a\xC3"), U"a\uFFFD");  // truncated sequence
+  EXPECT_EQ(render::decodeUtf8("\xFF"
+                               "b"),
+            U"\uFFFDb");  // not a lead byte
 }
 
 // Rows (top, bottom) holding bright pixels in the image, or (-1, -1).
