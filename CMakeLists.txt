@@ -3,8 +3,8 @@ project(OpenSIM VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Particle systems from the thesis, simulated and rendered off-screen")
 
 # Layers, each a folder and a target; dependencies point one way:
-#   demos (opensim program) -> render -> io -> sim (Eigen only)
-#   base (output files, std + POSIX) under all of them
+#   python -> demos (opensim program) -> scene -> io -> sim (Eigen only)
+#   demos -> render -> image -> base (output files, std + POSIX); demos -> analysis -> sim, base
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

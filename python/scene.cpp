@@ -28,14 +28,9 @@ const demos::DemoInfo& builtinOrFile(const std::string& nameOrPath) {
   const auto& all = demos::registry();
   for (const auto& d : all)
     if (d.name == nameOrPath) return d;
-  const bool looksLikePath = nameOrPath.find('/') != std::string::npos ||
-                             fs::path(nameOrPath).has_extension() || fs::exists(nameOrPath);
-  if (looksLikePath) {
-    throw std::invalid_argument("Scene('" + nameOrPath +
-                                "'): scene files are not supported by this build; give a builtin "
-                                "demo's name (opensim.demos() lists them)");
-  }
-  return demos::findDemo(nameOrPath);  // throws, listing the valid names
+  // A scene file (NAME.toml, checked and loaded with every error at once) or a builtin name;
+  // throws ParamError listing the valid names.
+  return demos::findDemo(nameOrPath);
 }
 
 std::string keyOf(const std::string& assignment) {

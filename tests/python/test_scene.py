@@ -72,9 +72,18 @@ def test_bad_parameters_raise_value_error_with_the_cpp_message():
         opensim.Scene("ropes")
     with pytest.raises(ValueError, match="integrator"):
         opensim.Scene("rope", integrator="leapfrog")
-    with pytest.raises(ValueError, match="scene files"):
-        opensim.Scene("scenes/rope.toml")
     assert issubclass(opensim.ParamError, ValueError)
+
+
+def test_a_scene_file_is_the_same_run_as_its_builtin(source_dir, tmp_path):
+    by_name, by_file = opensim.Scene("rope"), opensim.Scene(str(source_dir / "scenes/rope.toml"))
+    by_name.step(30)
+    by_file.step(30)
+    assert np.array_equal(by_name.positions, by_file.positions)
+    bad = tmp_path / "bad.toml"
+    bad.write_text((source_dir / "scenes/rope.toml").read_text().replace("[solver]", "[solver]\nintegrater = 1", 1))
+    with pytest.raises(ValueError, match=r"bad\.toml:\d+:\d+:.*did you mean"):
+        opensim.Scene(str(bad))
 
 
 def test_energies_at_rest_are_the_weights_potential():
