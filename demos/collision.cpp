@@ -130,9 +130,9 @@ DemoInfo collisionDemo() {
       choice("inside", {"edges", "area"},
              "inside-triangle test: robust edge functions, or the thesis's sum of areas"),
       // The cheapest solver that meets d.accuracy below: docs/accuracy/demos.md, row
-      // "collision symplectic-euler x8" (`opensim bench demos`).
-      integratorParam(sim::Integrator::SymplecticEuler),
-      stepParam(1.0 / 240),
+      // "collision heun x3" (`opensim bench demos`; impacts at the moment of contact).
+      integratorParam(sim::Integrator::Heun),
+      stepParam(1.0 / 90),
   };
   // Error: distance from a far finer run (the bounces' timing and height), over the height
   // the particle falls from. Each contact is resolved to a sub-step, so every method's error

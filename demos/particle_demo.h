@@ -55,10 +55,10 @@ class ParticleDemo : public Demo {
 
   sim::Simulation sim_;
   double maxDt_;
+  std::string parameters_;  // "key=value, ...", for the divergence message
 
  private:
   void checkState(double dt) const;
-  std::string parameters_;  // Params::describe(), for the divergence message
 };
 
 }  // namespace opensim::demos

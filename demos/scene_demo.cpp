@@ -1,6 +1,7 @@
 #include "demos/scene_demo.h"
 
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
 
 #include "demos/error_measures.h"
@@ -64,6 +65,15 @@ ErrorMeasure measureOf(const scene::Scene& s) {
 SceneDemo::SceneDemo(const scene::SceneSource& source, const Assets& assets)
     : ParticleDemo(startingSolver()), scene_(source.build(sim_, assets.root())) {
   maxDt_ = scene_.dt;
+  // The scene's own values (after --set), not the starting solver's, for the divergence message.
+  char text[64];
+  parameters_.clear();
+  for (const auto& p : scene_.params) {
+    std::snprintf(text, sizeof text, "%s=%g, ", p.name.c_str(), p.value);
+    parameters_ += text;
+  }
+  std::snprintf(text, sizeof text, "dt=%g", scene_.dt);
+  parameters_ += "integrator=" + scene_.integrator + ", " + text;
 }
 
 void SceneDemo::draw(DrawContext& context) const {

@@ -47,7 +47,7 @@ double pathTolerance(const Plane& plane, const StepPath& path) {
 }
 
 // The first time in [from, h] at which d, starting at d(from) >= -tol, enters the negative
-// side: on a piece where d decreases, to below -tol, or to <= 0 with a slope into it at h.
+// side: on a piece where d decreases, to below -tol, or to <= tol with a slope into it at h.
 // Exact to rounding: the pieces between d's turning points are monotone and bisected.
 std::optional<double> firstEntry(const Cubic& d, double from, double h, double tol) {
   double points[4] = {from, h, h, h};
@@ -74,9 +74,11 @@ std::optional<double> firstEntry(const Cubic& d, double from, double h, double t
     const double p = points[k], q = points[k + 1];
     const double dp = d.at(p), dq = d.at(q);
     if (!(dq < dp)) continue;  // not moving in
-    if (!(dq < -tol || (q == h && dq <= 0.0 && d.slope(q) < 0.0))) continue;
+    // Arriving within tol of the surface at the step's end counts: the next step would start
+    // on the plane moving in, and take the far side for the near one.
+    if (!(dq < -tol || (q == h && dq <= tol && d.slope(q) < 0.0))) continue;
     if (dp <= 0.0) return p;
-    if (dq == 0.0) return q;
+    if (dq >= 0.0) return q;
     double lo = p, hi = q;  // d(lo) > 0 > d(hi)
     for (int it = 0; it < 200; ++it) {
       const double mid = 0.5 * (lo + hi);
@@ -226,8 +228,8 @@ PlaneCollider::PlaneCollider(const Plane& p, double restitution)
 
 std::optional<SurfaceHit> PlaneCollider::firstContact(const StepPath& path, double from) const {
   const Cubic d = distanceAlong(path, plane);
-  if (d.lowerBound(path.h) > 0.0) return std::nullopt;
   const double tol = pathTolerance(plane, path);
+  if (d.lowerBound(path.h) > tol) return std::nullopt;
   if (d.at(from) < -tol) return std::nullopt;  // behind: one-sided
   const auto t = firstEntry(d, from, path.h, tol);
   if (!t) return std::nullopt;
@@ -247,8 +249,8 @@ TriangleCollider::TriangleCollider(const Triangle& t, double restitution, double
 std::optional<SurfaceHit> TriangleCollider::firstContact(const StepPath& path, double from) const {
   const Plane& plane = triangle.plane();
   const Cubic d = distanceAlong(path, plane);
-  if (d.lowerBound(path.h) > 0.0 || d.upperBound(path.h) < 0.0) return std::nullopt;
   const double tol = pathTolerance(plane, path);
+  if (d.lowerBound(path.h) > tol || d.upperBound(path.h) < -tol) return std::nullopt;
   // A cubic crosses the plane at most three times: past a crossing outside the triangle,
   // look again from the other side.
   for (int crossing = 0; crossing < 3; ++crossing) {

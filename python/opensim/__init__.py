@@ -20,7 +20,9 @@ def _locate_data():
     # opensim-source-dir.txt. The environment, when set, wins (as in the program).
     here = _Path(__file__).resolve().parent
     for variable, name, probe in (("OPENSIM_ASSETS", "assets", "meshes"),
-                                  ("OPENSIM_SHADERS", "shaders", "mesh.vert")):
+                                  ("OPENSIM_SHADERS", "shaders", "mesh.vert"),
+                                  ("OPENSIM_SCENES_BUILTIN", "scenes", "rope.toml"),
+                                  ("OPENSIM_DOCS", "docs", "demos")):
         if _os.environ.get(variable):
             continue
         for folder in here.parents:

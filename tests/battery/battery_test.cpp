@@ -45,7 +45,7 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
        it.increment(ec)) {
     const auto status = it->symlink_status();
-    const std::string name = fs::relative(it->path(), dir).string();
+    const std::string name = it->path().lexically_relative(dir).string();  // links kept
     if (fs::is_symlink(status))
       files[name] = "link:" + fs::read_symlink(it->path()).string();
     else if (fs::is_regular_file(status))
@@ -326,7 +326,11 @@ TEST_F(Battery, FullDiskKeepsTheGoodRenderAndSaysSo) {
   ChildResult r = runProgram(smallRender("charges", out, "0.1"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto good = snapshot(out);
-  ASSERT_TRUE(good.count("charges/charges.mp4") && good.count("charges/charges_00000.png") &&
+  // The run's folder is charges-<hash of its parameters>; `charges` links to it.
+  ASSERT_TRUE(good.count("charges") && good.at("charges").rfind("link:charges-", 0) == 0)
+      << (good.count("charges") ? good.at("charges") : "no charges entry");
+  const std::string run = good.at("charges").substr(5);
+  ASSERT_TRUE(good.count(run + "/charges.mp4") && good.count(run + "/charges_00000.png") &&
               good.count("index.html"));
   const long limit = disk.fill();
   r = runProgram(smallRender("charges", out, "0.1"), {.fileSizeLimit = limit});
@@ -336,7 +340,12 @@ TEST_F(Battery, FullDiskKeepsTheGoodRenderAndSaysSo) {
               r.err.find("File too large") != std::string::npos)
       << r.err;
   expectPrefixed(r.err, "full disk");
-  EXPECT_EQ(snapshot(out), good) << "a good file was lost or a partial one left";
+  // The catalogue (runs.sqlite and its WAL) is a database SQLite keeps consistent itself;
+  // every other file must be as it was.
+  auto after = snapshot(out), before = good;
+  for (auto* files : {&after, &before})
+    std::erase_if(*files, [](const auto& f) { return f.first.rfind("runs.sqlite", 0) == 0; });
+  EXPECT_EQ(after, before) << "a good file was lost or a partial one left";
 }
 
 TEST_F(Battery, FullDiskCompareDiffKeepsTheOldDiff) {
@@ -429,13 +438,18 @@ TEST_F(Battery, TwoRendersIntoOneFolderBothLeaveAPlayableVideo) {
 
 TEST_F(Battery, ASymlinkPlantedAtAnOutputIsNeverFollowed) {
   const fs::path out = root / "planted";
-  fs::create_directories(out / "charges");
+  // A first render makes the run folder (charges-<hash>); a link is then planted in it.
+  ASSERT_EQ(runProgram(smallRender("charges", out, "0.1")).exitCode, 0);
   writeText(root / "victim.txt", "precious");
-  fs::create_symlink(root / "victim.txt", out / "charges" / "charges.mp4");
+  const fs::path run = out / fs::read_symlink(out / "charges");
+  fs::remove(run / "charges.mp4");
+  fs::create_symlink(root / "victim.txt", run / "charges.mp4");
+  // The re-render writes into a fresh folder and swaps it in: the link is never written
+  // through, and the run's video is a regular file again.
   const ChildResult r = runProgram(smallRender("charges", out, "0.1"));
-  EXPECT_NE(r.exitCode, 0);
-  EXPECT_NE(r.err.find("a symbolic link"), std::string::npos) << r.err;
+  EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(read(root / "victim.txt"), "precious");
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(run / "charges.mp4")));
   fs::remove_all(out);
   fs::remove(root / "victim.txt");
 }

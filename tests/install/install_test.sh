@@ -39,7 +39,7 @@ install)
   ;;
 find-package)
   configure "$work/find-package" -S "$consumer" -DCMAKE_PREFIX_PATH="$prefix" \
-    -DOPENSIM_COMPONENTS="sim;io;image;render;analysis;demos"
+    -DOPENSIM_COMPONENTS="base;sim;io;image;render;analysis;scenes;demos"
   cmake --build "$work/find-package"
   "$work/find-package/consumer"
   "$work/find-package/consumer_render"
@@ -104,7 +104,7 @@ no-osmesa)
     -DOPENSIM_BUILD_BENCHMARKS=OFF
   cmake --build "$work/no-osmesa-build" --target opensim_sim opensim_render
   rm -rf "$work/no-osmesa-prefix"
-  for component in sim image render; do
+  for component in base sim image render; do
     cmake --install "$work/no-osmesa-build" --prefix "$work/no-osmesa-prefix" --component $component
   done
   configure "$work/no-osmesa-consumer" -S "$consumer" -DCMAKE_PREFIX_PATH="$work/no-osmesa-prefix" \

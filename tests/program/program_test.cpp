@@ -162,8 +162,8 @@ TEST(Program, ToleranceRefusesAChosenSettingAndAnImpossibleTolerance) {
   ProgramRun r = run("render rope --tolerance 1e-3 --set integrator=rk4 --out " + out.string());
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("drop --set integrator=rk4"), std::string::npos) << r.output;
-  // Over 8 s the particle has bounced: contacts keep every method first order.
-  r = run("render collision --tolerance 1e-9 --seconds 8 --out " + out.string());
+  // 1e-17 of the start height is below double rounding: no step and method reach it.
+  r = run("render collision --tolerance 1e-17 --seconds 8 --out " + out.string());
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("meets it for\n  collision"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("the lowest was"), std::string::npos) << r.output;
