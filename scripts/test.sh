@@ -6,6 +6,8 @@
 # untrusted input or do the arithmetic (base, sim, analysis, image, the fuzz corpus replay).
 # The GL, demo and program suites run in the Release pass only: their ASan build alone is
 # about 3.7x the Release compile and would take CI past its time limit.
+# Under the sanitizers (OPENSIM_SANITIZED=1, set by the debug test preset) the two tunnelling
+# tests of tests/analysis shoot a tenth of their shots.
 # Arguments go to both ctest runs; OPENSIM_TEST_PASSES="release" skips the sanitizer pass.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "analysis/cases.h"
 #include "analysis/report.h"
@@ -93,12 +94,22 @@ TEST(HardCases, ImplicitEulerHoldsStiffRopeAndClothAtTheFrameStepWhereExplicitMe
   }
 }
 
+// Under the sanitizers (OPENSIM_SANITIZED, the CI's second pass) a tenth of the shots: the
+// same code paths, at a cost the pass can afford; the Release pass shoots them all.
+namespace {
+int shots(int full) {
+  const char* sanitized = std::getenv("OPENSIM_SANITIZED");
+  return sanitized && *sanitized == '1' ? full / 10 : full;
+}
+}  // namespace
+
 TEST(HardCases, NoTunnellingThroughTheThinTriangleThePlaneABoxOrAMesh) {
+  const int n = shots(10000);
   for (Target target : kAllTargets) {
     for (Integrator m : sim::allIntegrators()) {
-      const TunnellingResult r = shootAt(target, m, 10000, 7u);
+      const TunnellingResult r = shootAt(target, m, n, 7u);
       EXPECT_EQ(r.signFlips, 0) << sim::name(m) << " " << targetName(target);
-      EXPECT_GE(r.responses, 10000) << "every shot hits " << targetName(target);
+      EXPECT_GE(r.responses, n) << "every shot hits " << targetName(target);
       EXPECT_GE(r.maxStepOverDistance, 500.0) << "some steps are far longer than the distance";
     }
   }
@@ -106,10 +117,11 @@ TEST(HardCases, NoTunnellingThroughTheThinTriangleThePlaneABoxOrAMesh) {
 
 // 10^5 shots on each target with the thesis's RK4, at speeds up to 150 km/s.
 TEST(HardCases, NoTunnellingInAHundredThousandShots) {
+  const int n = shots(100000);
   for (Target target : kAllTargets) {
-    const TunnellingResult r = shootAt(target, Integrator::RK4, 100000, 11u);
+    const TunnellingResult r = shootAt(target, Integrator::RK4, n, 11u);
     EXPECT_EQ(r.signFlips, 0) << targetName(target);
-    EXPECT_GE(r.responses, 100000) << targetName(target);
+    EXPECT_GE(r.responses, n) << targetName(target);
   }
 }
 
