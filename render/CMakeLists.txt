@@ -75,3 +75,9 @@ opensim_install_layer(opensim_render render LAYERS image
        "opensim_find_pkg(FFMPEG libavformat libavcodec libswscale libavutil)"
   PC_REQUIRES eigen3 ${render_pc_gl} glew libavformat libavcodec libswscale libavutil PC_LIBS -pthread
   PRIVATE_HEADERS gl.h renderer_impl.h ffmpeg_util.h context_platform.h)
+# stb_image (implemented in image.cpp) calls memcpy(NULL, p, 0) on some truncated PNGs: UB by
+# the letter, harmless in practice, and not ours to change. The fuzz build's UBSan would stop
+# there on every such input (fuzz/known_crashes/README.md), so it skips that one check here.
+if(OPENSIM_FUZZ)
+  set_source_files_properties(image/image.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
+endif()
