@@ -9,12 +9,6 @@
 namespace opensim::scene {
 namespace {
 
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 const char* tomlTypeName(const toml::node& n) {
   if (n.is_string()) return "a string";
   if (n.is_integer()) return "a whole number";

@@ -8,12 +8,6 @@
 namespace opensim::scene {
 namespace {
 
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 std::vector<std::string> integratorNames() {
   std::vector<std::string> names;
   for (auto m : sim::allIntegrators()) names.emplace_back(sim::name(m));
@@ -320,6 +314,12 @@ std::string markdownReference() {
     }
   }
   return out;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 
 }  // namespace opensim::scene

@@ -75,4 +75,7 @@ const TableSpec* findTable(const std::string& name);
 std::string jsonSchema();         // `opensim scene --schema`
 std::string markdownReference();  // the reference part of docs/scenes.md
 
+// A number as the schema's texts and the reader's messages write it (shortest ostream form).
+std::string formatNumber(double v);
+
 }  // namespace opensim::scene
