@@ -360,11 +360,11 @@ int main(int argc, char** argv) {
     }
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::string names;
+    std::string commands;
     for (const auto* command : app.get_subcommands([](const CLI::App*) { return true; }))
-      names += (names.empty() ? "" : ", ") + command->get_name();
+      commands += (commands.empty() ? "" : ", ") + command->get_name();
     std::fprintf(stderr, "opensim: unknown command '%s'; expected one of %s (see opensim --help)\n",
-                 argv[1], names.c_str());
+                 argv[1], commands.c_str());
     return 2;
   }
   app.parse_complete_callback([&] {
