@@ -15,6 +15,7 @@
 #include "demos/catalogue.h"
 #include "demos/demo.h"
 #include "demos/run_record.h"
+#include "render/image/report.h"
 
 extern "C" void cmark_gfm_core_extensions_ensure_registered(void);  // libcmark-gfm-extensions
 
@@ -26,32 +27,6 @@ namespace opensim::demos {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string unescape(std::string s) {
   const std::pair<const char*, const char*> entities[] = {
@@ -131,7 +106,8 @@ std::string notesToHtml(const std::string& markdown) {
     const std::string cls = math[i].second ? "math display" : "math";
     const std::string mark = "OPENSIMMATH" + std::to_string(i) + "X";
     html.replace(html.find(mark), mark.size(),
-                 "<" + tag + " class=\"" + cls + "\">" + escape(math[i].first) + "</" + tag + ">");
+                 "<" + tag + " class=\"" + cls + "\">" + image::escapeHtml(math[i].first) + "</" +
+                     tag + ">");
   }
   // Indented equation blocks: typeset, one line under the other.
   static const std::regex codeBlock(R"(<pre><code>([\s\S]*?)</code></pre>)");
@@ -146,8 +122,8 @@ std::string notesToHtml(const std::string& markdown) {
       for (std::string line; std::getline(lines, line);) {
         if (!line.empty()) tex += (tex.empty() ? "" : " \\\\ ") + equationTex(line);
       }
-      out +=
-          "<div class=\"math display\">\\begin{gathered}" + escape(tex) + "\\end{gathered}</div>";
+      out += "<div class=\"math display\">\\begin{gathered}" + image::escapeHtml(tex) +
+             "\\end{gathered}</div>";
     } else {
       out += (*it)[0].str();
     }
@@ -207,12 +183,13 @@ void copyKatex(const fs::path& root) {
 }
 
 std::string runHtml(const RunRecord& r, const std::string& folder, const fs::path& root) {
-  std::string h = "<article class=\"run\"><h3>" + escape(folder) + " <small>" + escape(r.started) +
-                  ", " + escape(r.solver) + "</small></h3>\n";
+  std::string h = "<article class=\"run\"><h3>" + image::escapeHtml(folder) + " <small>" +
+                  image::escapeHtml(r.started) + ", " + image::escapeHtml(r.solver) +
+                  "</small></h3>\n";
   const fs::path video = root / folder / (r.scene + ".mp4");
   if (fs::exists(video)) {
     h += "<video controls loop muted autoplay playsinline preload=\"auto\" src=\"" +
-         escape(folder + "/" + r.scene + ".mp4") + "\"></video>\n";
+         image::escapeHtml(folder + "/" + r.scene + ".mp4") + "\"></video>\n";
   }
   h += "<div class=\"stills\">";
   for (const auto& [frame, t] : r.stills) {
@@ -220,13 +197,14 @@ std::string runHtml(const RunRecord& r, const std::string& folder, const fs::pat
     std::snprintf(name, sizeof name, "%s_%05d.png", r.scene.c_str(), frame);
     std::snprintf(caption, sizeof caption, "t = %.2f s", t);
     if (!fs::exists(root / folder / name)) continue;
-    h += "<figure><img src=\"" + escape(folder + "/" + name) + "\" alt=\"" + name +
+    h += "<figure><img src=\"" + image::escapeHtml(folder + "/" + name) + "\" alt=\"" + name +
          "\"><figcaption>" + caption + "</figcaption></figure>";
   }
   h += "</div>\n<table class=\"params\"><tr><th>parameter</th><th>value</th></tr>";
   for (const auto& [k, v] : r.parameters)
-    h += "<tr><td>" + escape(k) + "</td><td>" + escape(v) + "</td></tr>";
-  h += "</table>\n<pre class=\"command\">" + escape(r.command()) + "</pre>\n<p class=\"files\">";
+    h += "<tr><td>" + image::escapeHtml(k) + "</td><td>" + image::escapeHtml(v) + "</td></tr>";
+  h += "</table>\n<pre class=\"command\">" + image::escapeHtml(r.command()) +
+       "</pre>\n<p class=\"files\">";
   size_t exported = 0;
   for (const auto& o : r.outputs) {
     const auto ext = fs::path(o.name).extension();
@@ -235,10 +213,11 @@ std::string runHtml(const RunRecord& r, const std::string& folder, const fs::pat
     if ((ext == ".csv" || ext == ".ply") && perFrame)
       ++exported;  // --export, one a frame
     else if (ext != ".png" && ext != ".mp4")
-      h += "<a href=\"" + escape(folder + "/" + o.name) + "\">" + escape(o.name) + "</a> ";
+      h += "<a href=\"" + image::escapeHtml(folder + "/" + o.name) + "\">" +
+           image::escapeHtml(o.name) + "</a> ";
   }
   if (exported) h += std::to_string(exported) + " exported frame files; ";
-  h += "<a href=\"" + escape(folder + "/run.json") + "\">run.json</a></p></article>\n";
+  h += "<a href=\"" + image::escapeHtml(folder + "/run.json") + "\">run.json</a></p></article>\n";
   return h;
 }
 
@@ -267,13 +246,14 @@ void writeGallery(const fs::path& root) {
       ".notes{background:#181818;padding:1em}</style></head><body>\n"
       "<h1>OpenSIM runs</h1>\n<nav>";
   for (const auto& [scene, runs] : byScene)
-    html += "<a href=\"#" + escape(scene) + "\">" + escape(scene) + "</a> (" +
+    html += "<a href=\"#" + image::escapeHtml(scene) + "\">" + image::escapeHtml(scene) + "</a> (" +
             std::to_string(runs.size()) + ") ";
   html += "</nav>\n";
   for (const auto& [scene, runs] : byScene) {
     const RunRecord& first = runs.front().second;
-    html += "<section id=\"" + escape(scene) + "\"><h2>" + escape(first.title) +
-            " <small>(thesis " + escape(first.section) + ")</small></h2>\n";
+    html += "<section id=\"" + image::escapeHtml(scene) + "\"><h2>" +
+            image::escapeHtml(first.title) + " <small>(thesis " + image::escapeHtml(first.section) +
+            ")</small></h2>\n";
     for (const auto& [folder, record] : runs) html += runHtml(record, folder, root);
     const std::string notes = notesFor(scene);
     if (!notes.empty())

@@ -37,6 +37,9 @@ std::filesystem::path writeReport(const std::filesystem::path& dir,
                                   const std::vector<ReportItem>& items,
                                   const ReportOptions& options = {});
 
+// Text safe inside HTML elements and in attribute values with either quote.
+std::string escapeHtml(const std::string& s);
+
 // RFC 4648 base64 of bytes (exposed for the tests).
 std::string base64(const std::string& bytes);
 
