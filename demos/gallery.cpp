@@ -200,6 +200,16 @@ std::string runHtml(const RunRecord& r, const std::string& folder, const fs::pat
     h += "<figure><img src=\"" + image::escapeHtml(folder + "/" + name) + "\" alt=\"" + name +
          "\"><figcaption>" + caption + "</figcaption></figure>";
   }
+  // The plots (--plot): the run's PNGs that are not a frame's (<scene>_<plot>.png).
+  for (const auto& o : r.outputs) {
+    const fs::path file(o.name);
+    const std::string stem = file.stem().string();
+    const bool perFrame = stem.size() > 5 && std::all_of(stem.end() - 5, stem.end(), ::isdigit);
+    if (file.extension() == ".png" && !perFrame && fs::exists(root / folder / o.name))
+      h += "<figure class=\"plot\"><img src=\"" + image::escapeHtml(folder + "/" + o.name) +
+           "\" alt=\"" + image::escapeHtml(stem) + "\"><figcaption>" + image::escapeHtml(stem) +
+           "</figcaption></figure>";
+  }
   h += "</div>\n<table class=\"params\"><tr><th>parameter</th><th>value</th></tr>";
   for (const auto& [k, v] : r.parameters)
     h += "<tr><td>" + image::escapeHtml(k) + "</td><td>" + image::escapeHtml(v) + "</td></tr>";

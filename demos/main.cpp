@@ -19,6 +19,7 @@
 #include "demos/runs_command.h"
 #include "demos/scene_commands.h"
 #include "demos/solver_choice.h"
+#include "demos/tiled_render.h"
 #include "opensim/version.h"
 #include "render/context.h"
 #include "render/interrupt.h"
@@ -222,7 +223,8 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
   }
   od::PlotRecorder{options.plots};  // throws naming an unknown plot
   if (!tolerance.empty()) chooseSolvers(demos, options, tolerance);
-  const auto results = od::renderDemos(demos, options);
+  const auto results = od::wantsTiles(options) ? od::renderTiledDemos(demos, options)
+                                               : od::renderDemos(demos, options);
   od::writeGallery(options.out);
   if (const int signal = opensim::render::interruptSignal()) {
     std::fprintf(stderr, "opensim: interrupted; the files of earlier renders are kept\n");
@@ -323,7 +325,15 @@ int main(int argc, char** argv) {
   render->add_flag("--no-video", noVideo, "Write PNGs only");
   render->add_option("--export", options.exportFormat, "Write each frame's particles: csv or ply")
       ->check(CLI::IsMember({"csv", "ply"}));
-  render->add_option("--plot", options.plots, "Per-frame series to CSV and the catalogue: energy");
+  render->add_option("--plot", options.plots,
+                     "Plots of the physics, drawn under the picture and written as CSV and PNG: "
+                     "energy,momentum,error,strain (those that apply to the scene)");
+  render
+      ->add_option("--sweep", options.sweeps,
+                   "Render every combination side by side in one video: KEY=V1,V2,... "
+                   "(repeatable), e.g. integrator=euler,rk4 or dt=1/30,1/120")
+      ->allow_extra_args(false)
+      ->take_all();
   render->add_option("--shaders", options.shaders, "Shader folder (default: located)");
   std::string gl = "auto";
   render

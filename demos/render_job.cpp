@@ -9,7 +9,6 @@
 #include "demos/catalogue.h"
 #include "demos/export.h"
 #include "demos/frame_source.h"
-#include "demos/plots.h"
 #include "demos/progress.h"
 #include "demos/run_record.h"
 #include "render/context.h"
@@ -43,13 +42,6 @@ DemoResult previousResult(const DemoInfo& info, const RenderOptions& opt, std::s
   return r;
 }
 
-std::vector<std::string> settingsOf(const DemoInfo& info, const RenderOptions& opt) {
-  auto settings = settingsFor(info, opt.settings);
-  if (const auto chosen = opt.demoSettings.find(info.name); chosen != opt.demoSettings.end())
-    settings.insert(settings.end(), chosen->second.begin(), chosen->second.end());
-  return settings;
-}
-
 DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Renderer& renderer,
                      const Assets& assets, Progress& progress) {
   DemoResult result;
@@ -63,7 +55,6 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
   for (const auto& still : record.stills) stillFrames.insert(still.first);
   RunFolder folder(opt.out, record.folderName(), info.name);
   const ExportFormat exportFormat = parseExportFormat(opt.exportFormat);
-  PlotRecorder plots(opt.plots);
   const fs::path dir = folder.working();
   const std::vector<image::TextChunk> pngText = {{"Comment", record.parameterText()},
                                                  {"Software", "OpenSIM " + programVersion()}};
@@ -96,7 +87,6 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
     image::Image img = source.render(frame, context);  // frame i shows t = i / fps
     if (exportFormat != ExportFormat::None)
       exportFrame(exportFormat, dir, info.name, frame, source.demo().particles());
-    if (!plots.empty()) plots.record(source.demo());
     record.simulateSeconds += std::chrono::duration<double>(drawStart - stepStart).count();
     record.drawSeconds += std::chrono::duration<double>(Clock::now() - drawStart).count();
     if (opt.everyFrame || stillFrames.count(frame)) {
@@ -110,15 +100,13 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
     progress.update(result.frames);
   }
   if (video) video->finish();
-  if (!plots.empty()) plots.writeCsv(dir, info.name);
   progress.finish();
   result.wallSeconds = std::chrono::duration<double>(Clock::now() - started).count();
   finishRecord(record, source.demo(), dir, result.wallSeconds, video ? video->encodeSeconds() : 0);
   writeRunRecord(dir, record);
   folder.commit();
   Catalogue catalogue(opt.out);
-  const auto runId = catalogue.add(record, folder.final().filename().string());
-  for (const auto& series : plots.series()) catalogue.addSeries(runId, series.name, series.values);
+  catalogue.add(record, folder.final().filename().string());
   if (!result.video.empty()) result.video = folder.final() / result.video.filename();
   for (auto& still : result.stills) still = folder.final() / still.filename();
   result.folder = folder.final();
@@ -160,6 +148,26 @@ void checkSettings(const std::vector<const DemoInfo*>& demos,
   for (const DemoInfo* d : demos) Params::resolve(d->name, d->params, settingsFor(*d, settings));
 }
 
+std::vector<std::string> settingsOf(const DemoInfo& info, const RenderOptions& opt) {
+  auto settings = settingsFor(info, opt.settings);
+  if (const auto chosen = opt.demoSettings.find(info.name); chosen != opt.demoSettings.end())
+    settings.insert(settings.end(), chosen->second.begin(), chosen->second.end());
+  return settings;
+}
+
+void preloadTextures(render::Renderer& renderer, const Assets& assets) {
+  std::error_code ec;
+  for (fs::directory_iterator it(assets.root() / "textures", ec), end; !ec && it != end;
+       it.increment(ec)) {
+    if (it->path().extension() != ".png") continue;
+    try {
+      renderer.texture(it->path());
+    } catch (const std::exception& e) {
+      throw ParamError(e.what());
+    }
+  }
+}
+
 fs::path locateShaders() {
   return locateDataFolder("shaders", "OPENSIM_SHADERS", "mesh.vert");
 }
@@ -176,16 +184,7 @@ std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
   // Before any file is written: load every texture (a demo may draw one only late in its
   // timeline), build every demo and draw its first frame, so a bad parameter, a missing or
   // oversized texture or asset fails the run with nothing changed.
-  std::error_code ec;
-  for (fs::directory_iterator it(assets.root() / "textures", ec), end; !ec && it != end;
-       it.increment(ec)) {
-    if (it->path().extension() != ".png") continue;
-    try {
-      renderer.texture(it->path());
-    } catch (const std::exception& e) {
-      throw ParamError(e.what());
-    }
-  }
+  preloadTextures(renderer, assets);
   for (const DemoInfo* info : demos) {
     try {
       DrawContext probe{renderer, options.overlays ? *options.overlays : none, assets,

@@ -25,6 +25,7 @@ struct RenderOptions {
   bool video = true;
   std::string exportFormat;                        // --export: "", csv or ply (demos/export.h)
   std::string plots;                               // --plot: e.g. "energy" (demos/plots.h)
+  std::vector<std::string> sweeps;                 // --sweep KEY=V1,V2 (demos/sweep.h)
   std::filesystem::path shaders;                   // default: located like the assets
   render::GlBackend gl = render::GlBackend::Auto;  // --gl
 };
@@ -46,6 +47,11 @@ std::vector<std::string> settingsFor(const DemoInfo& demo,
                                      const std::vector<std::string>& settings);
 void checkSettings(const std::vector<const DemoInfo*>& demos,
                    const std::vector<std::string>& settings);
+// settingsFor, then the solver --tolerance chose for the demo (options.demoSettings).
+std::vector<std::string> settingsOf(const DemoInfo& info, const RenderOptions& options);
+// Loads every texture of the assets, so a bad or oversized one fails (ParamError) before any
+// file is written (a demo may draw one only late in its timeline).
+void preloadTextures(render::Renderer& renderer, const Assets& assets);
 
 // Renders each named demo in turn, after building each one and drawing its first frame
 // (a bad setting or asset throws ParamError before any file is written). A demo that fails

@@ -44,6 +44,11 @@ std::vector<std::pair<std::string, std::string>> identity(const RunRecord& r) {
   for (const auto& [frame, t] : r.stills)
     stills += (stills.empty() ? "" : ",") + std::to_string(frame);
   id.emplace_back("still_frames", stills);
+  // Only when given, so the runs without them keep their folders' names.
+  std::string sweep;
+  for (const auto& item : r.sweep) sweep += (sweep.empty() ? "" : " ") + item;
+  if (!sweep.empty()) id.emplace_back("sweep", sweep);
+  if (!r.plots.empty()) id.emplace_back("plots", r.plots);
   return id;
 }
 
@@ -149,6 +154,8 @@ std::string RunRecord::command() const {
     times += (times.empty() ? "" : ",") + std::string(secs);
   }
   if (!times.empty()) c += " --stills " + times;
+  for (const auto& item : sweep) c += " --sweep " + item;
+  if (!plots.empty()) c += " --plot " + plots;
   return c;
 }
 
@@ -159,8 +166,12 @@ std::string RunRecord::toJson() const {
   for (const auto& o : outputs) outs.push_back({{"name", o.name}, {"bytes", o.bytes}});
   json st = json::array();
   for (const auto& [frame, t] : stills) st.push_back({{"frame", frame}, {"seconds", t}});
-  char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(stateHash));
+  const auto hex = [](std::uint64_t h) {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+    return std::string(text);
+  };
+  const std::string hash = hex(stateHash);
   json j = {
       {"scene", {{"name", scene}, {"file", sceneFile}, {"title", title}, {"section", section}}},
       {"parameters", params},
@@ -187,6 +198,16 @@ std::string RunRecord::toJson() const {
       {"stills", st},
       {"outputs", outs},
   };
+  if (!plots.empty()) j["plots"] = plots;
+  if (!sweep.empty()) {
+    json ts = json::array();
+    for (const auto& t : tiles)
+      ts.push_back({{"label", t.label},
+                    {"settings", t.settings},
+                    {"solver", t.solver},
+                    {"state_hash", hex(t.stateHash)}});
+    j["sweep"] = {{"axes", sweep}, {"tiles", ts}};
+  }
   return j.dump(2) + "\n";
 }
 
@@ -220,6 +241,14 @@ RunRecord RunRecord::fromJson(const std::string& text) {
     r.stateHash = std::stoull(j.at("state_hash").get<std::string>(), nullptr, 16);
     for (const auto& s : j.at("stills")) r.stills.emplace_back(s.at("frame"), s.at("seconds"));
     for (const auto& o : j.at("outputs")) r.outputs.push_back({o.at("name"), o.at("bytes")});
+    r.plots = j.value("plots", "");
+    if (j.contains("sweep")) {
+      r.sweep = j.at("sweep").at("axes").get<std::vector<std::string>>();
+      for (const auto& t : j.at("sweep").at("tiles"))
+        r.tiles.push_back({t.at("label"), t.at("settings").get<std::vector<std::string>>(),
+                           t.at("solver"),
+                           std::stoull(t.at("state_hash").get<std::string>(), nullptr, 16)});
+    }
     return r;
   } catch (const json::exception& e) {
     throw std::runtime_error(std::string("run record: ") + e.what());

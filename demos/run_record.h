@@ -36,6 +36,16 @@ struct RunRecord {
   std::uint64_t stateHash = 0;  // sim::Simulation::stateHash of the last frame
   std::vector<OutputFile> outputs;
   std::vector<std::pair<int, double>> stills;  // frame, time (s)
+  // A sweep (demos/sweep.h): the --sweep items, and each tile's values and end state.
+  struct Tile {
+    std::string label;
+    std::vector<std::string> settings;
+    std::string solver;
+    std::uint64_t stateHash = 0;
+  };
+  std::vector<std::string> sweep;
+  std::vector<Tile> tiles;
+  std::string plots;  // --plot, e.g. "energy,strain"
 
   // 8 hex digits identifying the resolved parameters and render settings: runs that differ
   // in anything that changes the pictures get different folders.

@@ -101,8 +101,17 @@ void Renderer::Impl::requireFrame(const char* call) const {
     throw RenderError(std::string(call) + ": called outside beginFrame()/finishFrame()");
 }
 
-void Renderer::beginFrame(const Camera& camera, const Background& background, const Light& light) {
+void Renderer::overrideCamera(std::optional<Camera> camera) {
+  impl_->cameraOverride = std::move(camera);
+}
+
+const Camera& Renderer::camera() const {
+  return impl_->camera;
+}
+
+void Renderer::beginFrame(const Camera& given, const Background& background, const Light& light) {
   Impl& s = *impl_;
+  const Camera& camera = s.cameraOverride ? *s.cameraOverride : given;
   if (!(camera.eye - camera.target).allFinite() || (camera.eye - camera.target).norm() == 0) {
     throw RenderError("beginFrame: camera eye and target must be finite and distinct");
   }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -69,6 +70,10 @@ class Renderer {
   const Texture& softSpot() const;
 
   void beginFrame(const Camera& camera, const Background& background = {}, const Light& light = {});
+  // The tiles of a sweep show one camera: while one is set, beginFrame uses it instead of
+  // the camera it is given (nullopt: the given one again). camera(): the current frame's.
+  void overrideCamera(std::optional<Camera> camera);
+  const Camera& camera() const;
   // Streams the mesh to GL each call (meshes that follow particles change every frame).
   void drawMesh(const MeshData& mesh, const Material& material);
   void drawSpheres(std::span<const Vec3f> centres, float radius, const Color& color);  // lit

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "render/gl.h"
@@ -42,6 +43,7 @@ struct Renderer::Impl {
   // The current frame.
   bool inFrame = false;
   Camera camera;
+  std::optional<Camera> cameraOverride;  // overrideCamera
   Light light;
   Eigen::Matrix4f view = Eigen::Matrix4f::Identity(), projection = view, viewProjection = view;
 

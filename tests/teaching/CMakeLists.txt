@@ -1,8 +1,9 @@
 # Tests of the teaching features: readable text, run records, the catalogue, export, gallery.
 file(GLOB teaching_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(opensim_teaching_tests ${teaching_test_sources} devtools_pipe.cpp)
+add_executable(opensim_teaching_tests ${teaching_test_sources} devtools_pipe.cpp
+               ${PROJECT_SOURCE_DIR}/tests/render/video_decode.cpp)
 find_package(ZLIB REQUIRED)  # an independent CRC for the PNG chunks
-pkg_check_modules(TEACHING_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavutil)
+pkg_check_modules(TEACHING_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 pkg_check_modules(TEACHING_ASSIMP REQUIRED IMPORTED_TARGET assimp)  # reads the exported PLYs back
 target_link_libraries(opensim_teaching_tests PRIVATE opensim::demos ZLIB::ZLIB PkgConfig::TEACHING_ASSIMP
                       PkgConfig::TEACHING_TEST_FFMPEG GTest::gtest_main opensim_warnings)
