@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/program/program_run.h"
+#include "tests/teaching/temp_folder.h"
 
 namespace fs = std::filesystem;
 using opensim::testing::run;
@@ -17,8 +18,8 @@ namespace opensim {
 namespace {
 
 TEST(Catalogue, FourRendersAtOnceIntoOneRootLoseNoRow) {
-  const fs::path out = fs::temp_directory_path() / "opensim_catalogue_test";
-  fs::remove_all(out);
+  const testing::TempFolder temp("catalogue_test");
+  const fs::path out = temp.path();
   std::vector<std::future<testing::ProgramRun>> renders;
   for (int ks : {100, 200, 300, 400}) {
     renders.push_back(std::async(std::launch::async, [&out, ks] {
@@ -54,7 +55,6 @@ TEST(Catalogue, FourRendersAtOnceIntoOneRootLoseNoRow) {
   const auto bad = run("runs --out " + out.string() + " --where 'no_such_column = 1'");
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_NE(bad.output.find("no_such_column"), std::string::npos) << bad.output;
-  fs::remove_all(out);
 }
 
 }  // namespace

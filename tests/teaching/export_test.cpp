@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "tests/program/program_run.h"
+#include "tests/teaching/temp_folder.h"
 
 namespace fs = std::filesystem;
 using opensim::testing::run;
@@ -32,8 +33,8 @@ std::vector<std::vector<double>> readCsv(const fs::path& file) {
 }
 
 TEST(Export, ClothForOneSecondWritesThirtyPlyFilesAssimpReads) {
-  const fs::path out = fs::temp_directory_path() / "opensim_export_test";
-  fs::remove_all(out);
+  const testing::TempFolder temp("export_test");
+  const fs::path out = temp.path();
   const std::string common =
       "render cloth --width 96 --height 64 --seconds 1 --no-video --stills 0 --out ";
   const auto ply = run(common + (out / "ply").string() + " --export ply");
@@ -67,12 +68,11 @@ TEST(Export, ClothForOneSecondWritesThirtyPlyFilesAssimpReads) {
   EXPECT_NE(readCsv(out / "csv" / "cloth" / "cloth_00000.csv"),
             readCsv(out / "csv" / "cloth" / "cloth_00029.csv"))
       << "each file holds its own frame";
-  fs::remove_all(out);
 }
 
 TEST(Export, AnUnknownFormatIsRefusedBeforeAnythingIsWritten) {
-  const fs::path out = fs::temp_directory_path() / "opensim_export_bad_test";
-  fs::remove_all(out);
+  const testing::TempFolder temp("export_bad_test");
+  const fs::path out = temp.path() / "out";
   const auto r = run("render cloth --export xyz --out " + out.string());
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("--export"), std::string::npos) << r.output;

@@ -16,6 +16,7 @@
 #include "render/image/image.h"
 #include "tests/program/program_run.h"
 #include "tests/teaching/devtools_pipe.h"
+#include "tests/teaching/temp_folder.h"
 
 namespace fs = std::filesystem;
 using opensim::testing::run;
@@ -51,8 +52,8 @@ TEST(GalleryNotes, EquationsBecomeMathAndCommandsStayCode) {
 }
 
 TEST(Gallery, OpensInHeadlessChromiumWithPlayingVideosTypesetNotesAndNoErrors) {
-  const fs::path out = fs::temp_directory_path() / "opensim gallery test";  // a space, too
-  fs::remove_all(out);
+  const testing::TempFolder temp("gallery test");  // a space, too
+  const fs::path out = temp.path();
   const std::string common =
       "render rope --width 160 --height 96 --seconds 0.5 --stills 0,0.3 --out '" + out.string() +
       "'";
@@ -130,7 +131,6 @@ TEST(Gallery, OpensInHeadlessChromiumWithPlayingVideosTypesetNotesAndNoErrors) {
     if (method == "Log.entryAdded" && e["params"]["entry"]["level"] == "error")
       ADD_FAILURE() << "logged error: " << e.dump();
   }
-  fs::remove_all(out);
 }
 
 }  // namespace

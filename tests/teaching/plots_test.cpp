@@ -7,6 +7,7 @@
 
 #include "demos/catalogue.h"
 #include "tests/program/program_run.h"
+#include "tests/teaching/temp_folder.h"
 
 namespace fs = std::filesystem;
 using opensim::testing::run;
@@ -15,8 +16,8 @@ namespace opensim {
 namespace {
 
 TEST(Plots, EnergyIsWrittenPerFrameAndCatalogued) {
-  const fs::path out = fs::temp_directory_path() / "opensim_plots_test";
-  fs::remove_all(out);
+  const testing::TempFolder temp("plots_test");
+  const fs::path out = temp.path();
   const auto r =
       run("render rope --width 96 --height 64 --seconds 0.2 --stills 0 --plot energy --out " +
           out.string());
@@ -49,7 +50,6 @@ TEST(Plots, EnergyIsWrittenPerFrameAndCatalogued) {
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_NE(bad.output.find("nonsense"), std::string::npos) << bad.output;
   EXPECT_FALSE(fs::exists(out / "bad"));
-  fs::remove_all(out);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@ extern "C" {
 #include "demos/run_record.h"
 #include "render/image/png_text.h"
 #include "tests/program/program_run.h"
+#include "tests/teaching/temp_folder.h"
 
 namespace fs = std::filesystem;
 using opensim::testing::run;
@@ -33,8 +34,8 @@ std::uint32_t bigEndian(const std::uint8_t* p) {
 }
 
 TEST(PngText, ChunksRoundTripWithValidCrcsAndThePictureIntact) {
-  const fs::path dir = fs::temp_directory_path() / "opensim_png_text_test";
-  fs::create_directories(dir);
+  const testing::TempFolder temp("png_text_test");
+  const fs::path dir = temp.path();
   image::Image img(7, 5);
   for (size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = std::uint8_t(i * 37);
   image::writePngWithText(dir / "a.png", img,
@@ -55,7 +56,6 @@ TEST(PngText, ChunksRoundTripWithValidCrcsAndThePictureIntact) {
   EXPECT_EQ(image::loadImage(dir / "a.png").rgba, img.rgba);
   EXPECT_THROW(image::withTextChunks(bytes, {{"", "x"}}), image::ImageError);
   EXPECT_THROW(image::withTextChunks(std::vector<std::uint8_t>{1, 2, 3}, {}), image::ImageError);
-  fs::remove_all(dir);
 }
 
 std::string mp4Comment(const fs::path& file) {
@@ -79,8 +79,8 @@ std::vector<fs::path> runFolders(const fs::path& out) {
 }
 
 TEST(RunRecord, TwoRunsWithDifferentSettingsBothRemainEachWithItsRecord) {
-  const fs::path out = fs::temp_directory_path() / "opensim_run_record_test";
-  fs::remove_all(out);
+  const testing::TempFolder temp("run_record_test");
+  const fs::path out = temp.path();
   const std::string common =
       "render rope --width 160 --height 96 --seconds 0.2 --stills 0.1 --out " + out.string();
   ASSERT_EQ(run(common + " --set ks=200").exitCode, 0);
@@ -115,7 +115,6 @@ TEST(RunRecord, TwoRunsWithDifferentSettingsBothRemainEachWithItsRecord) {
   EXPECT_EQ(runFolders(out), folders);
   EXPECT_TRUE(fs::is_symlink(out / "rope"));
   EXPECT_TRUE(fs::exists(out / "rope" / "run.json"));
-  fs::remove_all(out);
 }
 
 TEST(RunRecord, JsonRoundTrips) {
