@@ -22,7 +22,7 @@ std::pair<double, double> valueRange(const PlotPanel& panel) {
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   if (!(lo <= hi)) return {0, 1};
   const double pad = hi > lo ? (hi - lo) * 0.06 : std::max(1e-12, std::abs(hi) * 0.05 + 1e-12);
-  return {lo - pad, hi + pad};
+  return {lo >= 0 ? std::max(0.0, lo - pad) : lo - pad, hi + pad};  // no negative strain axis
 }
 
 }  // namespace
@@ -43,18 +43,25 @@ void drawPanel(Canvas& canvas, int x, int y, int w, int h, const PlotPanel& pane
   const int pad = std::max(2, int(size / 3));
   const auto [lo, hi] = valueRange(panel);
   const std::string top = tick(hi), bottom = tick(lo);
-  // The plot area: room for the title above, value labels left and the time axis below.
+  // The legend goes right of the title, or on a line of its own when they would meet.
+  const auto entry = [](const Curve& c) { return "■ " + c.label; };
+  int legendWidth = 0;
+  for (const auto& c : panel.curves)
+    if (!c.label.empty()) legendWidth += Canvas::textWidth(entry(c), size) + pad * 2;
+  const bool ownLine = Canvas::textWidth(panel.title, size) + legendWidth + 2 * pad > w;
+  const int legendY = y + pad + (ownLine ? int(size * 1.1f) : 0);
+  // The plot area: room for the title (and legend) above, value labels left, time below.
   const int left =
       x + pad + std::max(Canvas::textWidth(top, size), Canvas::textWidth(bottom, size)) + pad;
-  const int areaTop = y + pad + int(size * 1.4f), areaBottom = y + h - pad - int(size * 1.1f);
+  const int areaTop = legendY + int(size * 1.4f), areaBottom = y + h - pad - int(size * 1.1f);
   const int right = x + w - pad;
   if (right - left < 8 || areaBottom - areaTop < 8) return;  // too small to say anything
   canvas.text(x + pad, y + pad, panel.title, size, text);
-  // The legend, right-aligned on the title line, each label in its curve's colour.
   int lx = right;
   for (auto c = panel.curves.rbegin(); c != panel.curves.rend(); ++c) {
-    lx -= Canvas::textWidth("■ " + c->label, size) + pad * 2;
-    canvas.text(lx, y + pad, "■ " + c->label, size, c->colour);
+    if (c->label.empty()) continue;
+    lx -= Canvas::textWidth(entry(*c), size) + pad * 2;
+    canvas.text(lx, legendY, entry(*c), size, c->colour);
   }
   canvas.line(left, areaTop, left, areaBottom, frame, 1);
   canvas.line(left, areaBottom, right, areaBottom, frame, 1);

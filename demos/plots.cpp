@@ -58,12 +58,12 @@ const PlotKind kPlots[] = {
        return std::vector<double>{m.x(), m.y(), m.z(), m.norm()};
      },
      [](const Demo&) { return std::string(); }},
-    {{"error", "error", {"error"}, 0},
+    {{"error", "error", {""}, 0},
      [](const Sample& s) {
        return std::vector<double>{s.info.accuracy.atFrame(s.demo, s.reference)};
      },
      [](const Demo&) { return std::string(); }},
-    {{"strain", "largest spring strain", {"max"}, 0},
+    {{"strain", "largest spring strain", {""}, 0},
      [](const Sample& s) {
        double worst = 0;
        for (const auto* springs : springLists(s.demo.simulation()))
@@ -99,7 +99,8 @@ PlotRecorder::PlotRecorder(const std::string& list) {
     if (item.empty()) continue;
     for (const auto& plot : plots_)
       if (plot == item) throw ParamError("--plot: '" + item + "' is listed twice");
-    for (const auto& s : kind(item).info.series) series_.push_back({item + "_" + s, {}});
+    for (const auto& s : kind(item).info.series)
+      series_.push_back({s.empty() ? item : item + "_" + s, {}});
     plots_.push_back(item);
   }
 }

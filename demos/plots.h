@@ -22,7 +22,7 @@ struct Series {
 // What a plot shows: its axis title, its series and the one a sweep compares across tiles.
 struct PlotInfo {
   std::string name, title;
-  std::vector<std::string> series;  // suffixes: energy_kinetic, energy_potential, ...
+  std::vector<std::string> series;  // suffixes: energy_kinetic, ...; "" for a plot's only one
   size_t headline = 0;              // e.g. energy's total
 };
 

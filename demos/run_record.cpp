@@ -244,10 +244,10 @@ RunRecord RunRecord::fromJson(const std::string& text) {
     r.plots = j.value("plots", "");
     if (j.contains("sweep")) {
       r.sweep = j.at("sweep").at("axes").get<std::vector<std::string>>();
-      for (const auto& t : j.at("sweep").at("tiles"))
-        r.tiles.push_back({t.at("label"), t.at("settings").get<std::vector<std::string>>(),
-                           t.at("solver"),
-                           std::stoull(t.at("state_hash").get<std::string>(), nullptr, 16)});
+      for (const auto& tile : j.at("sweep").at("tiles"))
+        r.tiles.push_back({tile.at("label"), tile.at("settings").get<std::vector<std::string>>(),
+                           tile.at("solver"),
+                           std::stoull(tile.at("state_hash").get<std::string>(), nullptr, 16)});
     }
     return r;
   } catch (const json::exception& e) {

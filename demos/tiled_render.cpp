@@ -74,7 +74,8 @@ std::vector<PlotPanel> panelsOf(const TiledRun& run, double seconds) {
       for (size_t k = 0; k < series.size(); ++k)
         panel.curves.push_back({info.series[k], curveColour(k), &series[k].values});
     } else {
-      panel.title += ", " + info.series[info.headline] + " by " + run.sweptKeys;
+      const std::string& headline = info.series[info.headline];
+      panel.title += (headline.empty() ? "" : ", " + headline) + " by " + run.sweptKeys;
       for (const auto& t : run.tiles)
         panel.curves.push_back(
             {t->spec.values, t->colour, &t->plots.seriesOf(p)[info.headline].values});
