@@ -1,7 +1,5 @@
 // --sweep and --plot: every combination side by side in one labelled video with the live
 // plot strip under it, each tile the same run as alone, and the series right by physics.
-#include "demos/sweep.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +9,7 @@
 #include <sstream>
 
 #include "demos/plot_strip.h"
+#include "demos/sweep.h"
 #include "render/image/image.h"
 #include "tests/program/program_run.h"
 #include "tests/render/video_decode.h"
@@ -71,7 +70,26 @@ int pixelsOfColour(const image::Image& img, int x0, int y0, int w, int h,
   return count;
 }
 
-TEST(Sweep, IntegratorsSideBySideWithTheEnergyStripInOneVideo) {
+TEST(RenderSweep, TheGridFitsTheFrameAndFractionsAreNumbers) {
+  // Three 16:9 pictures fit larger two by two (640x360) than three in a row (426x240).
+  const demos::TileGrid three = demos::tileGrid(3, 1280, 720, false);
+  EXPECT_EQ(three.columns, 2);
+  EXPECT_EQ(three.rows, 2);
+  EXPECT_EQ(three.tileWidth, 640);
+  EXPECT_EQ(three.tileHeight, 360);
+  EXPECT_EQ(three.x(2, 3), 320) << "the short last row is centred";
+  EXPECT_EQ(three.y(2), 360);
+  const demos::TileGrid withStrip = demos::tileGrid(2, 1280, 720, true);
+  EXPECT_EQ(withStrip.columns, 2);
+  EXPECT_EQ(withStrip.rows * withStrip.tileHeight + withStrip.stripHeight <= 720, true);
+  const auto axes = demos::parseSweeps({"dt=1/30,1/120", "integrator=rk4,euler"});
+  ASSERT_EQ(axes.size(), 2u);
+  EXPECT_EQ(axes[0].settings[0], "dt=0.033333333333333333");
+  EXPECT_EQ(axes[0].values[1], "1/120");
+  EXPECT_EQ(axes[1].text(), "integrator=rk4,euler");
+}
+
+TEST(RenderSweep, IntegratorsSideBySideWithTheEnergyStripInOneVideo) {
   testing::TempFolder out("sweep_integrators");
   const auto r =
       run("render rope --sweep integrator=euler,velocity-verlet,rk4 --plot energy --width 320 "
@@ -144,7 +162,7 @@ TEST(Sweep, IntegratorsSideBySideWithTheEnergyStripInOneVideo) {
             record["sweep"]["tiles"][2]["state_hash"]);
 }
 
-TEST(Sweep, StepsAndStiffnessesSweepToo) {
+TEST(RenderSweep, StepsAndStiffnessesSweepToo) {
   testing::TempFolder out("sweep_dt_ks");
   const auto dt =
       run("render rope --sweep dt=1/30,1/120 --width 160 --height 96 --seconds 0.2 "
@@ -166,7 +184,7 @@ TEST(Sweep, StepsAndStiffnessesSweepToo) {
             ksRecord["sweep"]["tiles"][2]["state_hash"]);
 }
 
-TEST(Sweep, BadSweepsExitTwoBeforeAnythingIsWritten) {
+TEST(RenderSweep, BadSweepsExitTwoBeforeAnythingIsWritten) {
   testing::TempFolder out("sweep_bad");
   const struct {
     const char* arguments;
