@@ -70,6 +70,20 @@ TEST_F(DrawTest, RedTriangleInsideIsRedAndOutsideIsBackground) {
   for (size_t i = 3; i < img.rgba.size(); i += 4) ASSERT_EQ(img.rgba[i], 255) << "alpha";
 }
 
+TEST_F(DrawTest, AnOverriddenCameraIsTheOneEveryFrameUses) {
+  // A sweep's tiles: the camera of one is the camera of all until the override is lifted.
+  Camera far = frontCamera();
+  far.eye *= 3;
+  const image::Image reference = redTriangle();
+  renderer.overrideCamera(far);
+  const image::Image overridden = redTriangle();  // beginFrame(frontCamera()) inside
+  EXPECT_EQ(renderer.camera().eye, far.eye);
+  EXPECT_NE(overridden.rgba, reference.rgba) << "drawn from three times as far";
+  renderer.overrideCamera(std::nullopt);
+  EXPECT_EQ(redTriangle().rgba, reference.rgba);
+  EXPECT_EQ(renderer.camera().eye, frontCamera().eye);
+}
+
 TEST_F(DrawTest, TriangleEdgesAreAntiAliasedByMsaa) {
   // With 4 samples a pixel crossed by the slanted edge holds 1..3 covered samples: red is
   // then strictly between 0 and 255 (k/4 of full red after the resolve).
