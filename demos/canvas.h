@@ -5,8 +5,8 @@
 
 #include <string_view>
 
+#include "image/image.h"
 #include "render/camera.h"
-#include "render/image/image.h"
 
 namespace opensim::demos {
 

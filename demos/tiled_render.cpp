@@ -7,16 +7,16 @@
 #include <future>
 #include <set>
 
+#include "app/catalogue.h"
+#include "app/export.h"
+#include "app/plots.h"
+#include "app/progress.h"
+#include "app/run_record.h"
 #include "demos/canvas.h"
-#include "demos/catalogue.h"
-#include "demos/export.h"
 #include "demos/frame_source.h"
 #include "demos/plot_strip.h"
-#include "demos/plots.h"
-#include "demos/progress.h"
-#include "demos/run_record.h"
 #include "demos/sweep.h"
-#include "render/image/png_text.h"
+#include "image/png_text.h"
 #include "render/interrupt.h"
 #include "render/mp4_writer.h"
 #include "render/renderer.h"

@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "demos/render_job.h"
+#include "app/render_job.h"
 
 namespace opensim::demos {
 

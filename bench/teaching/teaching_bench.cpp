@@ -16,12 +16,12 @@
 #include <functional>
 #include <limits>
 
+#include "app/plots.h"
+#include "app/progress.h"
+#include "app/render_job.h"
 #include "demos/canvas.h"
 #include "demos/frame_source.h"
 #include "demos/plot_strip.h"
-#include "demos/plots.h"
-#include "demos/progress.h"
-#include "demos/render_job.h"
 #include "demos/sweep.h"
 #include "demos/tiled_render.h"
 #include "render/context.h"

@@ -10,7 +10,7 @@
 
 #include "demos/plot_strip.h"
 #include "demos/sweep.h"
-#include "render/image/image.h"
+#include "image/image.h"
 #include "tests/program/program_run.h"
 #include "tests/render/video_decode.h"
 #include "tests/teaching/temp_folder.h"
