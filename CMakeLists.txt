@@ -3,7 +3,7 @@ project(OpenSIM VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Particle systems from the thesis, simulated and rendered off-screen")
 
 # Layers, each a folder and a target; dependencies point one way:
-#   python -> demos (opensim program) -> scene -> io -> sim (Eigen only)
+#   python -> app (the opensim program) -> demos -> scene -> io -> sim (Eigen only)
 #   demos -> render -> image -> base (output files, std + POSIX); demos -> analysis -> sim, base
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -48,9 +48,11 @@ add_subdirectory(analysis)
 if(NOT OPENSIM_SIM_ONLY)
   find_package(PkgConfig REQUIRED)
   add_subdirectory(io)
+  add_subdirectory(image)
   add_subdirectory(render)
   add_subdirectory(scene)
   add_subdirectory(demos)
+  add_subdirectory(app)
   add_subdirectory(tools)
   add_subdirectory(python)  # the opensim Python module (OPENSIM_PYTHON)
 endif()

@@ -1,10 +1,10 @@
-// The PNG reader (render/image): any bytes either load as an image of the size stb_image
+// The PNG reader (image/): any bytes either load as an image of the size stb_image
 // reports or raise ImageError naming the file; nothing else (no crash, leak, UB, other throw).
 #include <cstdint>
 #include <cstdlib>
 
 #include "fuzz/fuzz_input.h"
-#include "render/image/image.h"
+#include "image/image.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = opensim::fuzz::writeInput("input.png", opensim::fuzz::asText(data, size));

@@ -1,21 +1,3 @@
-# opensim::image — RGBA images, PNG files, image comparison (no GL).
-add_library(opensim_image
-  image/image.cpp
-  image/png_text.cpp
-  image/compare.cpp
-  image/compare_alternates.cpp
-  image/compare_filter.cpp
-  image/compare_folders.cpp
-  image/compare_visual.cpp
-  image/flip.cpp
-  image/report.cpp
-  image/ssim.cpp
-)
-add_library(opensim::image ALIAS opensim_image)
-target_include_directories(opensim_image PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-find_package(Threads REQUIRED)  # the FLIP map is filtered in strips on every core
-target_link_libraries(opensim_image PUBLIC opensim::base PRIVATE Threads::Threads $<BUILD_INTERFACE:opensim_warnings>)
-
 # opensim::render — the GL context (EGL surfaceless, or OSMesa), shaders, textures, drawing, MP4.
 # OSMesa is optional (Mesa 25.1 removed it): AUTO builds it when pkg-config finds it.
 set(OPENSIM_OSMESA AUTO CACHE STRING "The OSMesa GL backend beside EGL: AUTO (if found), ON, OFF")
@@ -26,6 +8,7 @@ if(OPENSIM_OSMESA STREQUAL "ON")
 elseif(OPENSIM_OSMESA STREQUAL "AUTO")
   pkg_check_modules(OSMESA IMPORTED_TARGET GLOBAL osmesa)
 endif()
+find_package(Threads REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(GLEW REQUIRED IMPORTED_TARGET glew)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
@@ -68,16 +51,9 @@ endif()
 target_link_libraries(opensim_render
   PUBLIC opensim::image Eigen3::Eigen
   PRIVATE ${render_gl_pkgs} PkgConfig::GLEW PkgConfig::FFMPEG Threads::Threads $<BUILD_INTERFACE:opensim_warnings>)
-opensim_install_layer(opensim_image render/image NAME image LAYERS base FIND "find_dependency(Threads)" PC_LIBS -pthread)
 opensim_install_layer(opensim_render render LAYERS image
   FIND "find_dependency(Eigen3 3.4 NO_MODULE)" "find_dependency(Threads)"
        ${render_find_gl} "opensim_find_pkg(GLEW glew)"
        "opensim_find_pkg(FFMPEG libavformat libavcodec libswscale libavutil)"
   PC_REQUIRES eigen3 ${render_pc_gl} glew libavformat libavcodec libswscale libavutil PC_LIBS -pthread
   PRIVATE_HEADERS gl.h renderer_impl.h ffmpeg_util.h context_platform.h)
-# stb_image (implemented in image.cpp) calls memcpy(NULL, p, 0) on some truncated PNGs: UB by
-# the letter, harmless in practice, and not ours to change. The fuzz build's UBSan would stop
-# there on every such input (fuzz/known_crashes/README.md), so it skips that one check here.
-if(OPENSIM_FUZZ)
-  set_source_files_properties(image/image.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
-endif()

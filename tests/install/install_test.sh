@@ -30,7 +30,7 @@ install)
   rm -rf "$prefix"
   cmake --install "$build" --prefix "$prefix"
   for f in include/opensim/sim/particle_system.h include/opensim/version.h \
-           include/opensim/render/image/image.h lib/cmake/OpenSIM/OpenSIMConfig.cmake \
+           include/opensim/image/image.h lib/cmake/OpenSIM/OpenSIMConfig.cmake \
            lib/cmake/OpenSIM/OpenSIMConfigVersion.cmake lib/pkgconfig/opensim-sim.pc \
            bin/opensim share/opensim/shaders/mesh.vert share/opensim/assets/meshes; do
     [ -e "$prefix/$f" ] || fail "cmake --install did not install $f"
@@ -39,7 +39,7 @@ install)
   ;;
 find-package)
   configure "$work/find-package" -S "$consumer" -DCMAKE_PREFIX_PATH="$prefix" \
-    -DOPENSIM_COMPONENTS="base;sim;io;image;render;analysis;scenes;demos"
+    -DOPENSIM_COMPONENTS="base;sim;io;image;render;analysis;scenes;demos;app"
   cmake --build "$work/find-package"
   "$work/find-package/consumer"
   "$work/find-package/consumer_render"
