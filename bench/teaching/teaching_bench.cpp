@@ -19,11 +19,11 @@
 #include "app/plots.h"
 #include "app/progress.h"
 #include "app/render_job.h"
+#include "app/tiled_render.h"
 #include "demos/canvas.h"
 #include "demos/frame_source.h"
 #include "demos/plot_strip.h"
 #include "demos/sweep.h"
-#include "demos/tiled_render.h"
 #include "render/context.h"
 #include "render/renderer.h"
 

@@ -1,4 +1,4 @@
-#include "demos/tiled_render.h"
+#include "app/tiled_render.h"
 
 #include <algorithm>
 #include <chrono>
