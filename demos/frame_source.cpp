@@ -61,9 +61,13 @@ void drawTitle(render::Renderer& r, const DemoInfo& info, const Demo& demo, int 
   }
 }
 
-image::Image drawFrame(const DemoInfo& info, const Demo& demo, DrawContext& context) {
+void drawScene(const DemoInfo& info, const Demo& demo, DrawContext& context) {
   demo.draw(context);
   drawTitle(context.renderer, info, demo, context.height, context.overlays);
+}
+
+image::Image drawFrame(const DemoInfo& info, const Demo& demo, DrawContext& context) {
+  drawScene(info, demo, context);
   return context.renderer.finishFrame();
 }
 
@@ -88,6 +92,11 @@ void FrameSource::advanceTo(int frame) {
 image::Image FrameSource::render(int frame, DrawContext& context) {
   advanceTo(frame);
   return drawFrame(info_, *demo_, context);
+}
+
+void FrameSource::draw(int frame, DrawContext& context) {
+  advanceTo(frame);
+  drawScene(info_, *demo_, context);
 }
 
 }  // namespace opensim::demos

@@ -29,7 +29,9 @@ TitleSizes titleSizes(int height);
 // legend of the overlays that are on.
 void drawTitle(render::Renderer& renderer, const DemoInfo& info, const Demo& demo, int height,
                const Overlays& overlays);
-// demo.draw, drawTitle, then the read-back: the frame as the program writes it.
+// demo.draw, then drawTitle: the frame's draw calls, before its read-back.
+void drawScene(const DemoInfo& info, const Demo& demo, DrawContext& context);
+// drawScene, then the read-back: the frame as the program writes it.
 image::Image drawFrame(const DemoInfo& info, const Demo& demo, DrawContext& context);
 
 // One run of a demo from t = 0, stepped 1 / fps per frame, drawing only the frames asked for
@@ -43,6 +45,8 @@ class FrameSource {
   void advanceTo(int frame);
   // advanceTo(frame), then drawFrame with `context` (its renderer, overlays and size).
   image::Image render(int frame, DrawContext& context);
+  // advanceTo(frame), then drawScene: the caller ends the frame (render/frame_pipeline.h).
+  void draw(int frame, DrawContext& context);
 
   int frame() const { return frame_; }
   const Demo& demo() const { return *demo_; }

@@ -13,6 +13,7 @@
 #include "demos/progress.h"
 #include "demos/run_record.h"
 #include "render/context.h"
+#include "render/frame_pipeline.h"
 #include "render/image/image.h"
 #include "render/image/png_text.h"
 #include "render/interrupt.h"
@@ -76,6 +77,15 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
     videoOptions.comment = record.parameterText();
     video.emplace(result.video, opt.width, opt.height, videoOptions);
   }
+  // Read-back, stills and encoding overlap the next frames' simulation and drawing (declared
+  // after the video: it feeds it, so it goes first).
+  std::optional<render::FramePipeline> pipeline;
+  pipeline.emplace(renderer, video ? &*video : nullptr, pngText);
+  auto logWritten = [&] {
+    for (const auto& still : pipeline->takeWritten())
+      if (verbosity() == Verbosity::Verbose)
+        std::fprintf(stderr, "opensim: wrote %s\n", still.c_str());
+  };
   const Overlays overlays = opt.overlays.value_or(Overlays::parse(info.defaultOverlays));
   DrawContext context{renderer, overlays, assets, opt.width, opt.height};
   FrameSource source(info, std::move(demo), opt.fps);
@@ -88,27 +98,31 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
       render::throwIfInterrupted();
       source.advanceTo(frame);
     } catch (const render::Interrupted&) {
+      pipeline.reset();
       video.reset();
       folder.keepInterrupted();
       throw;
     }
     const auto drawStart = Clock::now();
-    image::Image img = source.render(frame, context);  // frame i shows t = i / fps
+    source.draw(frame, context);  // frame i shows t = i / fps
     if (exportFormat != ExportFormat::None)
       exportFrame(exportFormat, dir, info.name, frame, source.demo().particles());
     if (!plots.empty()) plots.record(source.demo());
     record.simulateSeconds += std::chrono::duration<double>(drawStart - stepStart).count();
-    record.drawSeconds += std::chrono::duration<double>(Clock::now() - drawStart).count();
+    fs::path still;
     if (opt.everyFrame || stillFrames.count(frame)) {
-      result.stills.push_back(dir / stillName(info.name, frame));
-      image::writePngWithText(result.stills.back(), img, pngText);
-      if (verbosity() == Verbosity::Verbose)
-        std::fprintf(stderr, "opensim: wrote %s\n", result.stills.back().c_str());
+      still = dir / stillName(info.name, frame);
+      result.stills.push_back(still);
     }
-    if (video) video->addFrame(std::move(img));
+    pipeline->submit(still);
+    record.drawSeconds += std::chrono::duration<double>(Clock::now() - drawStart).count();
+    logWritten();
     result.frames = frame + 1;
     progress.update(result.frames);
   }
+  pipeline->finish();
+  logWritten();
+  pipeline.reset();
   if (video) video->finish();
   if (!plots.empty()) plots.writeCsv(dir, info.name);
   progress.finish();

@@ -36,6 +36,8 @@ add_library(opensim_render
   context_egl.cpp
   font.cpp
   interrupt.cpp
+  async_readback.cpp
+  frame_pipeline.cpp
   mp4_writer.cpp
   renderer.cpp
   renderer_draw.cpp

@@ -174,7 +174,7 @@ image::Image Renderer::finishFrame() {
   return frame;
 }
 
-void Renderer::finishFrame(image::Image& frame) {
+void Renderer::resolveFrame() {
   Impl& s = *impl_;
   s.requireFrame("finishFrame");
   s.inFrame = false;
@@ -185,6 +185,15 @@ void Renderer::finishFrame(image::Image& frame) {
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.context.resolveFramebuffer());
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR) {
+    throw RenderError("OpenGL reported error " + std::to_string(error) + " during the frame");
+  }
+}
+
+void Renderer::finishFrame(image::Image& frame) {
+  resolveFrame();
+  const int w = width(), h = height();
   frame.width = w;
   frame.height = h;
   frame.rgba.resize(static_cast<size_t>(w) * h * 4);  // no new memory if it already fits
@@ -192,7 +201,7 @@ void Renderer::finishFrame(image::Image& frame) {
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, frame.rgba.data());
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR) {
-    throw RenderError("OpenGL reported error " + std::to_string(error) + " during the frame");
+    throw RenderError("OpenGL reported error " + std::to_string(error) + " reading the frame back");
   }
   image::flipRows(frame);  // GL's rows are bottom-up
 }

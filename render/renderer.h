@@ -96,6 +96,10 @@ class Renderer {
   // The same into `frame`, reusing its memory when it already has the size: at 720p that
   // spares allocating and clearing 3.7 MB a frame. Feed it Mp4Writer::recycledFrame().
   void finishFrame(image::Image& frame);
+  // finishFrame without the read-back, for render/frame_pipeline.h: ends the frame, resolves
+  // MSAA and leaves the single-sampled frame bound as GL_READ_FRAMEBUFFER. Throws RenderError
+  // if GL reported an error during the frame.
+  void resolveFrame();
 
   // Test hook: the view-projection matrix of the current frame.
   Eigen::Matrix4f viewProjection() const;

@@ -19,6 +19,7 @@ packages=(
   libboost-dev                                    # odeint, the integrator peer
   openimageio-tools                               # idiff, the image-compare peer
   gnuplot-nox                                     # work-precision plots
+  ffmpeg                                          # the matplotlib peer of draft renders (bench/render)
   clang clang-format                              # fuzz/ (libFuzzer), check-format.sh
   libtomlplusplus-dev libmuparser-dev             # scene files (TOML) and their expressions
   pybind11-dev python3-dev python3-numpy          # the Python module (python/)
