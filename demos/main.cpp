@@ -312,6 +312,12 @@ int main(int argc, char** argv) {
   render->add_option("--samples", options.samples, "MSAA samples")
       ->capture_default_str()
       ->check(od::numberIn(1, 16, true));
+  std::string quality = "final";  // render/quality.h
+  render
+      ->add_option("--quality", quality,
+                   "final (the look the goldens pin) or draft (no MSAA, point sprites, "
+                   "x264 ultrafast; the same simulation)")
+      ->capture_default_str();
   // One value per occurrence (repeat the option), so `--set ks=1 rope` leaves rope a demo name.
   render->add_option("--set", options.settings, "Demo parameter, key=value (repeatable)")
       ->allow_extra_args(false)
@@ -342,6 +348,7 @@ int main(int argc, char** argv) {
   render->callback([&] {
     if (seconds > 0) options.seconds = seconds;
     options.gl = opensim::render::parseGlBackend(gl);
+    options.quality = opensim::render::parseQuality(quality);
     options.video = !noVideo;
     exitCode = runRender(names, options, show, stills, tolerance);
   });

@@ -75,6 +75,7 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
     render::VideoOptions videoOptions;
     videoOptions.fps = opt.fps;
     videoOptions.comment = record.parameterText();
+    videoOptions.preset = std::string(render::qualityFacts(opt.quality).preset);
     video.emplace(result.video, opt.width, opt.height, videoOptions);
   }
   // Read-back, stills and encoding overlap the next frames' simulation and drawing (declared
@@ -179,13 +180,23 @@ fs::path locateShaders() {
 }
 
 std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
-                                    const RenderOptions& options) {
+                                    const RenderOptions& asked) {
+  // --quality draft: its own MSAA samples (recorded in run.json as used).
+  const render::QualityFacts& quality = render::qualityFacts(asked.quality);
+  RenderOptions options = asked;
+  if (options.quality != render::Quality::Final) options.samples = quality.samples;
+  const std::string msaa =
+      options.samples > 1 ? std::to_string(options.samples) + "x MSAA" : "no MSAA";
+  std::fprintf(stderr, "opensim: render: quality %s (%s, %s sprites, x264 %s)\n",
+               std::string(quality.name).c_str(), msaa.c_str(),
+               quality.pointSprites ? "point" : "quad", std::string(quality.preset).c_str());
   const Assets assets = Assets::locate();
   render::installInterruptHandlers();
   render::ContextOptions contextOptions{options.width, options.height, options.samples};
   contextOptions.backend = options.gl;
   render::OffscreenContext context(contextOptions);
   render::Renderer renderer(context, options.shaders.empty() ? locateShaders() : options.shaders);
+  renderer.setPointSprites(quality.pointSprites);
   const Overlays none;
   // Before any file is written: load every texture (a demo may draw one only late in its
   // timeline), build every demo and draw its first frame, so a bad parameter, a missing or

@@ -9,6 +9,7 @@
 
 #include "demos/demo.h"
 #include "render/context.h"
+#include "render/quality.h"
 
 namespace opensim::demos {
 
@@ -23,10 +24,11 @@ struct RenderOptions {
   std::optional<std::vector<double>> stillTimes;  // default: the demo's own
   bool everyFrame = false;                        // a PNG for every frame
   bool video = true;
-  std::string exportFormat;                        // --export: "", csv or ply (demos/export.h)
-  std::string plots;                               // --plot: e.g. "energy" (demos/plots.h)
-  std::filesystem::path shaders;                   // default: located like the assets
-  render::GlBackend gl = render::GlBackend::Auto;  // --gl
+  std::string exportFormat;                          // --export: "", csv or ply (demos/export.h)
+  std::string plots;                                 // --plot: e.g. "energy" (demos/plots.h)
+  std::filesystem::path shaders;                     // default: located like the assets
+  render::GlBackend gl = render::GlBackend::Auto;    // --gl
+  render::Quality quality = render::Quality::Final;  // --quality (render/quality.h)
 };
 
 struct DemoResult {

@@ -40,6 +40,7 @@ std::vector<std::pair<std::string, std::string>> identity(const RunRecord& r) {
                        {"samples", std::to_string(r.samples)},
                        {"seconds", number(r.seconds)},
                        {"overlays", r.overlays}});
+  if (r.quality != "final") id.emplace_back("quality", r.quality);  // final: keys as before
   std::string stills;
   for (const auto& [frame, t] : r.stills)
     stills += (stills.empty() ? "" : ",") + std::to_string(frame);
@@ -81,6 +82,7 @@ RunRecord describeRun(const DemoInfo& info, const std::vector<std::string>& sett
   r.height = opt.height;
   r.fps = opt.fps;
   r.samples = opt.samples;
+  r.quality = std::string(render::qualityFacts(opt.quality).name);
   r.seconds = opt.seconds.value_or(info.defaultSeconds);
   r.frames = frameCount(r.seconds, r.fps);
   r.overlays = overlayNames(opt.overlays.value_or(Overlays::parse(info.defaultOverlays)));
@@ -138,6 +140,7 @@ std::string RunRecord::command() const {
   std::string c = "opensim render " + scene;
   c += " --width " + std::to_string(width) + " --height " + std::to_string(height);
   c += " --fps " + std::to_string(fps) + " --samples " + std::to_string(samples);
+  if (quality != "final") c += " --quality " + quality;
   char secs[32];
   std::snprintf(secs, sizeof secs, "%g", seconds);
   c += std::string(" --seconds ") + secs;
@@ -173,6 +176,7 @@ std::string RunRecord::toJson() const {
         {"height", height},
         {"fps", fps},
         {"samples", samples},
+        {"quality", quality},
         {"seconds", seconds},
         {"overlays", overlays}}},
       {"started", started},
@@ -209,6 +213,7 @@ RunRecord RunRecord::fromJson(const std::string& text) {
     r.height = v.at("height");
     r.fps = v.at("fps");
     r.samples = v.at("samples");
+    r.quality = v.value("quality", "final");
     r.seconds = v.at("seconds");
     r.overlays = v.at("overlays");
     r.started = j.at("started");

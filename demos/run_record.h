@@ -27,6 +27,7 @@ struct RunRecord {
   std::vector<std::pair<std::string, std::string>> parameters;  // every one, resolved
   std::vector<std::string> settings;                            // the --set values given
   int width = 0, height = 0, fps = 0, samples = 0, frames = 0;
+  std::string quality = "final";  // --quality (render/quality.h)
   double seconds = 0;
   std::string overlays;            // e.g. "velocities,springs"
   std::string integrator, solver;  // the integrator parameter; the overlay's solver line

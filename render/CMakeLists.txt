@@ -39,6 +39,7 @@ add_library(opensim_render
   async_readback.cpp
   frame_pipeline.cpp
   mp4_writer.cpp
+  quality.cpp
   renderer.cpp
   renderer_draw.cpp
   renderer_sprites.cpp

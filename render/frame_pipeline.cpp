@@ -84,6 +84,10 @@ class Worker {
   std::thread thread_;  // last: starts once the rest is built
 };
 
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 void copyFlipped(const std::uint8_t* bottomUp, image::Image& out, int w, int h) {
   out.width = w;
   out.height = h;
@@ -115,6 +119,7 @@ struct FramePipeline::Impl {
   std::vector<bool> slotBusy;             // being copied by the converter
   std::atomic<bool> discardVideo{false};  // unwinding: the video is being thrown away
 
+  Waits waits;  // main thread only
   std::mutex writtenMutex;
   std::vector<std::filesystem::path> written;
 
@@ -148,7 +153,9 @@ struct FramePipeline::Impl {
   void handOnOldest() {
     Pending p = reading.front();
     reading.pop_front();
+    const auto started = std::chrono::steady_clock::now();
     const std::uint8_t* bytes = readback->wait(p.slot);
+    waits.read += secondsSince(started);
     {
       std::lock_guard lock(slotMutex);
       slotBusy[static_cast<std::size_t>(p.slot)] = true;
@@ -222,11 +229,16 @@ void FramePipeline::submit(const std::filesystem::path& still) {
     });
     return;
   }
+  const auto started = std::chrono::steady_clock::now();
   s.renderer.resolveFrame();
+  const auto resolved = std::chrono::steady_clock::now();
   const int slot = s.nextSlot;
   s.nextSlot = (s.nextSlot + 1) % s.readback->slots();
   s.waitForSlot(slot);
+  const auto freed = std::chrono::steady_clock::now();
   s.readback->start(slot);
+  s.waits.worker += std::chrono::duration<double>(freed - resolved).count();
+  s.waits.start += std::chrono::duration<double>(resolved - started).count() + secondsSince(freed);
   // The previous frames' reads were flushed a frame ago: hand them on, keeping this one
   // (still being drawn by the rasterizers) in flight.
   while (!s.reading.empty()) s.handOnOldest();
@@ -238,6 +250,10 @@ void FramePipeline::finish() {
   while (!s.reading.empty()) s.handOnOldest();
   s.converter.drain();
   s.stills.drain();
+}
+
+FramePipeline::Waits FramePipeline::waits() const {
+  return impl_->waits;
 }
 
 std::vector<std::filesystem::path> FramePipeline::takeWritten() {

@@ -41,6 +41,13 @@ class FramePipeline {
   std::vector<std::filesystem::path> takeWritten();
   // Whether read-back is asynchronous (GL 4.4 buffer storage); else submit reads at once.
   bool asynchronous() const;
+  // Where submit() spent the caller's time, in seconds: queueing reads (the MSAA resolve and
+  // glReadPixels into a buffer), waiting for reads to complete, and waiting for the worker to
+  // free a buffer (high when conversion or encoding is the slowest stage).
+  struct Waits {
+    double start = 0, read = 0, worker = 0;
+  };
+  Waits waits() const;
 
  private:
   struct Impl;

@@ -49,6 +49,7 @@ Renderer::Renderer(OffscreenContext& context, const std::filesystem::path& shade
   impl_->mesh = load("mesh.vert", "lit.frag");
   impl_->sphere = load("sphere.vert", "lit.frag");
   impl_->sprite = load("sprite.vert", "sprite.frag");
+  impl_->pointSprite = load("point_sprite.vert", "point_sprite.frag");
   impl_->line = load("line.vert", "flat.frag");
   impl_->text = load("glyph.vert", "glyph.frag");
   impl_->createBuffers();
@@ -90,6 +91,10 @@ const Texture& Renderer::texture(const std::filesystem::path& file) {
 
 const Texture& Renderer::softSpot() const {
   return *impl_->softSpot;
+}
+
+void Renderer::setPointSprites(bool on) {
+  impl_->pointSprites = on;
 }
 
 Eigen::Matrix4f Renderer::viewProjection() const {

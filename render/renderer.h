@@ -101,6 +101,10 @@ class Renderer {
   // if GL reported an error during the frame.
   void resolveFrame();
 
+  // Draft quality (render/quality.h): drawSprites draws GL points, square on screen, instead
+  // of camera-facing quads. Off by default.
+  void setPointSprites(bool on);
+
   // Test hook: the view-projection matrix of the current frame.
   Eigen::Matrix4f viewProjection() const;
 

@@ -16,7 +16,8 @@ struct GlyphAtlas;  // renderer_text.cpp
 
 struct Renderer::Impl {
   OffscreenContext& context;
-  std::unique_ptr<ShaderProgram> background, mesh, sphere, sprite, line, text;
+  std::unique_ptr<ShaderProgram> background, mesh, sphere, sprite, line, text, pointSprite;
+  bool pointSprites = false;  // setPointSprites
   std::map<std::string, std::unique_ptr<Texture>> textures;
   std::unique_ptr<Texture> softSpot;
 

@@ -63,6 +63,25 @@ void Renderer::drawSprites(std::span<const Vec3f> centres, std::span<const Color
     glDisableVertexAttribArray(1);
     glVertexAttrib4fv(1, colours[0].data());
   }
+  if (s.pointSprites) {  // draft: one vertex a sprite
+    ShaderProgram& p = *s.pointSprite;
+    p.use();
+    p.set("viewProjection", s.viewProjection);
+    p.set("pixelsPerUnit", s.projection(1, 1) * 0.5f * static_cast<float>(height()));
+    p.set("size", size);
+    p.set("tex", 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, (tex ? tex : s.softSpot.get())->glName());
+    glBindSampler(0, s.rawSampler);
+    p.set("texDecoded", s.rawSampler ? 0 : 1);
+    s.applyBlend(blend);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(centres.size()));
+    glDisable(GL_PROGRAM_POINT_SIZE);
+    glBindSampler(0, 0);
+    glDepthMask(GL_TRUE);
+    return;
+  }
   s.sprite->use();
   s.sprite->set("viewProjection", s.viewProjection);
   s.sprite->set("cameraRight", Vec3f(s.view.block<1, 3>(0, 0).transpose()));

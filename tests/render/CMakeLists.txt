@@ -11,6 +11,7 @@ add_executable(opensim_render_tests
   context_test.cpp
   draw_test.cpp
   errors_test.cpp
+  frame_pipeline_test.cpp
   interrupt_test.cpp
   mp4_test.cpp
   test_scenes.cpp
