@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "render/async_readback.h"
+#include "render/gl.h"
 
 namespace opensim::render {
 namespace {
@@ -120,6 +121,13 @@ struct FramePipeline::Impl {
   std::atomic<bool> discardVideo{false};  // unwinding: the video is being thrown away
 
   Waits waits;  // main thread only
+  // With MSAA the frame is resolved into its own framebuffer, which the next frame's drawing
+  // does not touch: it is read at the next submit, so its rasterizing (llvmpipe reads
+  // synchronously) overlaps the next frame's simulation and drawing.
+  int deferRead = -1;  // unknown until the first frame; then 0 or 1
+  bool resolvedUnread = false;
+  std::filesystem::path resolvedStill;
+  GLint resolveFbo = 0;
   std::mutex writtenMutex;
   std::vector<std::filesystem::path> written;
 
@@ -172,6 +180,33 @@ struct FramePipeline::Impl {
     });
   }
 
+  // Starts the read of the bound read framebuffer (or of the resolved frame left unread) into
+  // the next slot, once the converter has freed it.
+  void startRead(const std::filesystem::path& still) {
+    const int slot = nextSlot;
+    nextSlot = (nextSlot + 1) % readback->slots();
+    const auto started = std::chrono::steady_clock::now();
+    waitForSlot(slot);
+    const auto freed = std::chrono::steady_clock::now();
+    GLint current = 0;
+    if (resolvedUnread) {
+      glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &current);
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(resolveFbo));
+    }
+    readback->start(slot);
+    if (resolvedUnread) glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(current));
+    resolvedUnread = false;
+    waits.worker += std::chrono::duration<double>(freed - started).count();
+    waits.start += secondsSince(freed);
+    // The previous reads are complete or nearly: hand them on, keeping this one in flight.
+    while (!reading.empty()) handOnOldest();
+    reading.push_back({slot, still});
+  }
+
+  void readResolved() {
+    if (resolvedUnread) startRead(resolvedStill);
+  }
+
   void waitForSlot(int slot) {
     std::unique_lock lock(slotMutex);
     while (slotBusy[static_cast<std::size_t>(slot)]) {
@@ -194,6 +229,7 @@ FramePipeline::~FramePipeline() {
   // The video is being discarded; stills of frames already drawn are written as before.
   s.discardVideo = true;
   try {
+    s.readResolved();
     while (!s.reading.empty()) {
       Impl::Pending p = s.reading.front();
       if (p.still.empty()) {
@@ -229,24 +265,28 @@ void FramePipeline::submit(const std::filesystem::path& still) {
     });
     return;
   }
+  if (s.deferRead < 0) {  // the frame's draw framebuffer is bound: is it multisampled?
+    GLint samples = 0;
+    glGetIntegerv(GL_SAMPLES, &samples);
+    s.deferRead = samples > 1 ? 1 : 0;
+  }
+  s.readResolved();  // the previous frame, before this one's resolve overwrites it
   const auto started = std::chrono::steady_clock::now();
   s.renderer.resolveFrame();
-  const auto resolved = std::chrono::steady_clock::now();
-  const int slot = s.nextSlot;
-  s.nextSlot = (s.nextSlot + 1) % s.readback->slots();
-  s.waitForSlot(slot);
-  const auto freed = std::chrono::steady_clock::now();
-  s.readback->start(slot);
-  s.waits.worker += std::chrono::duration<double>(freed - resolved).count();
-  s.waits.start += std::chrono::duration<double>(resolved - started).count() + secondsSince(freed);
-  // The previous frames' reads were flushed a frame ago: hand them on, keeping this one
-  // (still being drawn by the rasterizers) in flight.
-  while (!s.reading.empty()) s.handOnOldest();
-  s.reading.push_back({slot, still});
+  s.waits.start += secondsSince(started);
+  if (s.deferRead) {
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &s.resolveFbo);
+    glFlush();  // the rasterizers start on this frame now
+    s.resolvedUnread = true;
+    s.resolvedStill = still;
+    return;
+  }
+  s.startRead(still);
 }
 
 void FramePipeline::finish() {
   Impl& s = *impl_;
+  s.readResolved();
   while (!s.reading.empty()) s.handOnOldest();
   s.converter.drain();
   s.stills.drain();
