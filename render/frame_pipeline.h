@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "render/image/png_text.h"
+#include "image/png_text.h"
 #include "render/mp4_writer.h"
 #include "render/renderer.h"
 

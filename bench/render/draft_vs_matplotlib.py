@@ -1,6 +1,6 @@
 """`opensim render fireworks --quality draft` against its matplotlib peer, in the same run.
 
-    python3 bench/render/draft_vs_matplotlib.py [--opensim build/release/demos/opensim] \
+    python3 bench/render/draft_vs_matplotlib.py [--opensim build/release/app/opensim] \
         [--seconds 5] [--repeats 3]
 
 Renders the fireworks demo at 1280x720 (draft, and final for reference) and runs
@@ -34,7 +34,7 @@ def main():
     here = Path(__file__).resolve().parent
     root = here.parent.parent
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--opensim", type=Path, default=root / "build/release/demos/opensim")
+    parser.add_argument("--opensim", type=Path, default=root / "build/release/app/opensim")
     parser.add_argument("--seconds", type=float, default=5)
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render/image/png_text.h"
+#include "image/png_text.h"
 #include "tests/render/test_scenes.h"
 #include "tests/render/video_decode.h"
 
