@@ -14,6 +14,7 @@
 #include "image/image.h"
 #include "image/png_text.h"
 #include "render/context.h"
+#include "render/frame_pipeline.h"
 #include "render/interrupt.h"
 #include "render/mp4_writer.h"
 #include "render/renderer.h"
@@ -65,8 +66,18 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
     render::VideoOptions videoOptions;
     videoOptions.fps = opt.fps;
     videoOptions.comment = record.parameterText();
+    videoOptions.preset = std::string(render::qualityFacts(opt.quality).preset);
     video.emplace(result.video, opt.width, opt.height, videoOptions);
   }
+  // Read-back, stills and encoding overlap the next frames' simulation and drawing (declared
+  // after the video: it feeds it, so it goes first).
+  std::optional<render::FramePipeline> pipeline;
+  pipeline.emplace(renderer, video ? &*video : nullptr, pngText);
+  auto logWritten = [&] {
+    for (const auto& still : pipeline->takeWritten())
+      if (verbosity() == Verbosity::Verbose)
+        std::fprintf(stderr, "opensim: wrote %s\n", still.c_str());
+  };
   const Overlays overlays = opt.overlays.value_or(Overlays::parse(info.defaultOverlays));
   DrawContext context{renderer, overlays, assets, opt.width, opt.height};
   FrameSource source(info, std::move(demo), opt.fps);
@@ -79,26 +90,30 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
       render::throwIfInterrupted();
       source.advanceTo(frame);
     } catch (const render::Interrupted&) {
+      pipeline.reset();
       video.reset();
       folder.keepInterrupted();
       throw;
     }
     const auto drawStart = Clock::now();
-    image::Image img = source.render(frame, context);  // frame i shows t = i / fps
+    source.draw(frame, context);  // frame i shows t = i / fps
     if (exportFormat != ExportFormat::None)
       exportFrame(exportFormat, dir, info.name, frame, source.demo().particles());
     record.simulateSeconds += std::chrono::duration<double>(drawStart - stepStart).count();
-    record.drawSeconds += std::chrono::duration<double>(Clock::now() - drawStart).count();
+    fs::path still;
     if (opt.everyFrame || stillFrames.count(frame)) {
-      result.stills.push_back(dir / stillName(info.name, frame));
-      image::writePngWithText(result.stills.back(), img, pngText);
-      if (verbosity() == Verbosity::Verbose)
-        std::fprintf(stderr, "opensim: wrote %s\n", result.stills.back().c_str());
+      still = dir / stillName(info.name, frame);
+      result.stills.push_back(still);
     }
-    if (video) video->addFrame(std::move(img));
+    pipeline->submit(still);
+    record.drawSeconds += std::chrono::duration<double>(Clock::now() - drawStart).count();
+    logWritten();
     result.frames = frame + 1;
     progress.update(result.frames);
   }
+  pipeline->finish();
+  logWritten();
+  pipeline.reset();
   if (video) video->finish();
   progress.finish();
   result.wallSeconds = std::chrono::duration<double>(Clock::now() - started).count();
@@ -173,13 +188,23 @@ fs::path locateShaders() {
 }
 
 std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
-                                    const RenderOptions& options) {
+                                    const RenderOptions& asked) {
+  // --quality draft: its own MSAA samples (recorded in run.json as used).
+  const render::QualityFacts& quality = render::qualityFacts(asked.quality);
+  RenderOptions options = asked;
+  if (options.quality != render::Quality::Final) options.samples = quality.samples;
+  const std::string msaa =
+      options.samples > 1 ? std::to_string(options.samples) + "x MSAA" : "no MSAA";
+  std::fprintf(stderr, "opensim: render: quality %s (%s, %s sprites, x264 %s)\n",
+               std::string(quality.name).c_str(), msaa.c_str(),
+               quality.pointSprites ? "point" : "quad", std::string(quality.preset).c_str());
   const Assets assets = Assets::locate();
   render::installInterruptHandlers();
   render::ContextOptions contextOptions{options.width, options.height, options.samples};
   contextOptions.backend = options.gl;
   render::OffscreenContext context(contextOptions);
   render::Renderer renderer(context, options.shaders.empty() ? locateShaders() : options.shaders);
+  renderer.setPointSprites(quality.pointSprites);
   const Overlays none;
   // Before any file is written: load every texture (a demo may draw one only late in its
   // timeline), build every demo and draw its first frame, so a bad parameter, a missing or

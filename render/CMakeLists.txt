@@ -19,7 +19,10 @@ add_library(opensim_render
   context_egl.cpp
   font.cpp
   interrupt.cpp
+  async_readback.cpp
+  frame_pipeline.cpp
   mp4_writer.cpp
+  quality.cpp
   renderer.cpp
   renderer_draw.cpp
   renderer_sprites.cpp

@@ -49,6 +49,7 @@ Renderer::Renderer(OffscreenContext& context, const std::filesystem::path& shade
   impl_->mesh = load("mesh.vert", "lit.frag");
   impl_->sphere = load("sphere.vert", "lit.frag");
   impl_->sprite = load("sprite.vert", "sprite.frag");
+  impl_->pointSprite = load("point_sprite.vert", "point_sprite.frag");
   impl_->line = load("line.vert", "flat.frag");
   impl_->text = load("glyph.vert", "glyph.frag");
   impl_->createBuffers();
@@ -90,6 +91,10 @@ const Texture& Renderer::texture(const std::filesystem::path& file) {
 
 const Texture& Renderer::softSpot() const {
   return *impl_->softSpot;
+}
+
+void Renderer::setPointSprites(bool on) {
+  impl_->pointSprites = on;
 }
 
 Eigen::Matrix4f Renderer::viewProjection() const {
@@ -183,7 +188,7 @@ image::Image Renderer::finishFrame() {
   return frame;
 }
 
-void Renderer::finishFrame(image::Image& frame) {
+void Renderer::resolveFrame() {
   Impl& s = *impl_;
   s.requireFrame("finishFrame");
   s.inFrame = false;
@@ -194,6 +199,15 @@ void Renderer::finishFrame(image::Image& frame) {
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, s.context.resolveFramebuffer());
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR) {
+    throw RenderError("OpenGL reported error " + std::to_string(error) + " during the frame");
+  }
+}
+
+void Renderer::finishFrame(image::Image& frame) {
+  resolveFrame();
+  const int w = width(), h = height();
   frame.width = w;
   frame.height = h;
   frame.rgba.resize(static_cast<size_t>(w) * h * 4);  // no new memory if it already fits
@@ -201,7 +215,7 @@ void Renderer::finishFrame(image::Image& frame) {
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, frame.rgba.data());
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR) {
-    throw RenderError("OpenGL reported error " + std::to_string(error) + " during the frame");
+    throw RenderError("OpenGL reported error " + std::to_string(error) + " reading the frame back");
   }
   image::flipRows(frame);  // GL's rows are bottom-up
 }
