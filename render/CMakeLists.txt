@@ -36,6 +36,7 @@ add_library(opensim_render
   context_egl.cpp
   font.cpp
   interrupt.cpp
+  mp4_concat.cpp
   mp4_writer.cpp
   renderer.cpp
   renderer_draw.cpp

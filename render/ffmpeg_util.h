@@ -8,6 +8,7 @@
 #include "render/image/image.h"
 #include "render/mp4_writer.h"
 
+struct AVCodec;
 struct AVCodecContext;
 struct AVFormatContext;
 struct AVFrame;
@@ -37,6 +38,8 @@ class VideoEncoder {
 
  private:
   void drainPackets();
+  void openCodec();     // codec_ from options_, a fresh encoder
+  void restartCodec();  // flush codec_, then a fresh one for the next GOP
   [[noreturn]] void fail(const std::string& what, int code) const;
 
   std::string label_, encoderName_;
@@ -47,6 +50,11 @@ class VideoEncoder {
   AVFrame* yuv_ = nullptr;
   AVPacket* packet_ = nullptr;
   long long nextPts_ = 0;
+  // Each GOP's encoder sees pts from 0; its packets are moved by gopStart_ in the file.
+  long long gopStart_ = 0;
+  int gopFrames_ = 0;
+  VideoOptions options_;
+  const AVCodec* codecType_ = nullptr;
   bool fileOpen_ = false, headerWritten_ = false;
 };
 

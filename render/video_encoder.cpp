@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "render/ffmpeg_util.h"
@@ -58,35 +59,24 @@ void VideoEncoder::open(const std::filesystem::path& file, const std::string& la
   // x264's banner and statistics are noise on a render's console; keep warnings and errors
   // (unless the program chose a level itself).
   if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_WARNING);
-  const AVCodec* codec = chooseEncoder(options.encoder, label);
-  if (!codec) throw RenderError("MP4 " + label + ": no H.264 or MPEG-4 video encoder available");
-  encoderName_ = codec->name;
+  if (options.gopFrames < 0) {
+    throw RenderError("MP4 " + label + ": gopFrames " + std::to_string(options.gopFrames) +
+                      ", expected 0 (one second) or more");
+  }
+  codecType_ = chooseEncoder(options.encoder, label);
+  if (!codecType_)
+    throw RenderError("MP4 " + label + ": no H.264 or MPEG-4 video encoder available");
+  encoderName_ = codecType_->name;
+  options_ = options;
+  gopFrames_ = options.gopFrames > 0 ? options.gopFrames : options.fps;
+  nextPts_ = gopStart_ = 0;
 
   int rc = avformat_alloc_output_context2(&format_, nullptr, "mp4", file.c_str());
   if (rc < 0 || !format_) fail("cannot set up the MP4 muxer", rc);
-  codec_ = avcodec_alloc_context3(codec);
+  codec_ = avcodec_alloc_context3(codecType_);
   codec_->width = width;
   codec_->height = height;
-  codec_->pix_fmt = AV_PIX_FMT_YUV420P;
-  codec_->time_base = AVRational{1, options.fps};
-  codec_->framerate = AVRational{options.fps, 1};
-  codec_->gop_size = 4 * options.fps;  // a keyframe every 4 s keeps seeking quick
-  codec_->thread_count = options.encoderThreads;
-  codec_->colorspace = AVCOL_SPC_BT709;
-  codec_->color_primaries = AVCOL_PRI_BT709;
-  codec_->color_trc = AVCOL_TRC_BT709;
-  codec_->color_range = AVCOL_RANGE_MPEG;
-  if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  if (encoderName_ == "libx264") {
-    av_opt_set(codec_->priv_data, "preset", options.preset.c_str(), 0);
-    av_opt_set(codec_->priv_data, "crf", std::to_string(options.crf).c_str(), 0);
-  } else {
-    codec_->flags |= AV_CODEC_FLAG_QSCALE;
-    codec_->global_quality = FF_QP2LAMBDA * 3;
-    codec_->bit_rate = 0;
-  }
-  rc = avcodec_open2(codec_, codec, nullptr);
-  if (rc < 0) fail("cannot open the " + encoderName_ + " encoder", rc);
+  openCodec();
 
   stream_ = avformat_new_stream(format_, nullptr);
   if (!stream_) fail("cannot add a video stream", AVERROR(ENOMEM));
@@ -124,13 +114,59 @@ void VideoEncoder::open(const std::filesystem::path& file, const std::string& la
   if (rc < 0) fail("cannot allocate a video frame", rc);
 }
 
+void VideoEncoder::openCodec() {
+  codec_->pix_fmt = AV_PIX_FMT_YUV420P;
+  codec_->time_base = AVRational{1, options_.fps};
+  codec_->framerate = AVRational{options_.fps, 1};
+  codec_->gop_size = gopFrames_;  // every GOP starts with a keyframe of its own encoder
+  codec_->max_b_frames = 0;       // decode order = display order: GOPs join without a dts gap
+  codec_->thread_count = options_.encoderThreads;
+  codec_->colorspace = AVCOL_SPC_BT709;
+  codec_->color_primaries = AVCOL_PRI_BT709;
+  codec_->color_trc = AVCOL_TRC_BT709;
+  codec_->color_range = AVCOL_RANGE_MPEG;
+  if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  codec_->flags |= AV_CODEC_FLAG_CLOSED_GOP;
+  if (encoderName_ == "libx264") {
+    av_opt_set(codec_->priv_data, "preset", options_.preset.c_str(), 0);
+    av_opt_set(codec_->priv_data, "crf", std::to_string(options_.crf).c_str(), 0);
+  } else {
+    codec_->flags |= AV_CODEC_FLAG_QSCALE;
+    codec_->global_quality = FF_QP2LAMBDA * 3;
+    codec_->bit_rate = 0;
+  }
+  const int rc = avcodec_open2(codec_, codecType_, nullptr);
+  if (rc < 0) fail("cannot open the " + encoderName_ + " encoder", rc);
+}
+
+void VideoEncoder::restartCodec() {
+  int rc = avcodec_send_frame(codec_, nullptr);
+  if (rc < 0) fail("cannot flush the encoder", rc);
+  drainPackets();
+  const int width = codec_->width, height = codec_->height;
+  avcodec_free_context(&codec_);
+  codec_ = avcodec_alloc_context3(codecType_);
+  codec_->width = width;
+  codec_->height = height;
+  openCodec();
+  // The stream's one set of headers (avcC) must fit every GOP: the same options give the
+  // same sequence and picture parameter sets.
+  const AVCodecParameters* par = stream_->codecpar;
+  if (codec_->extradata_size != par->extradata_size ||
+      (par->extradata_size > 0 &&
+       std::memcmp(codec_->extradata, par->extradata, size_t(par->extradata_size)) != 0))
+    fail("the encoder's headers changed between GOPs", AVERROR_BUG);
+  gopStart_ = nextPts_;
+}
+
 void VideoEncoder::encode(const image::Image& rgba) {
+  if (nextPts_ > gopStart_ && (nextPts_ - gopStart_) % gopFrames_ == 0) restartCodec();
   int rc = av_frame_make_writable(yuv_);  // the encoder may still hold the previous one
   if (rc < 0) fail("cannot reuse the video frame", rc);
   const std::uint8_t* src[1] = {rgba.rgba.data()};
   const int srcStride[1] = {rgba.width * 4};
   sws_scale(sws_, src, srcStride, 0, rgba.height, yuv_->data, yuv_->linesize);
-  yuv_->pts = nextPts_++;
+  yuv_->pts = nextPts_++ - gopStart_;
   yuv_->pkt_duration = 1;
   rc = avcodec_send_frame(codec_, yuv_);
   if (rc < 0) fail("cannot encode frame " + std::to_string(nextPts_ - 1), rc);
@@ -143,6 +179,8 @@ void VideoEncoder::drainPackets() {
     if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
     if (rc < 0) fail("the encoder failed", rc);
     if (packet_->duration == 0) packet_->duration = 1;  // constant frame rate
+    if (packet_->pts != AV_NOPTS_VALUE) packet_->pts += gopStart_;
+    if (packet_->dts != AV_NOPTS_VALUE) packet_->dts += gopStart_;
     av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
     packet_->stream_index = stream_->index;
     rc = av_interleaved_write_frame(format_, packet_);  // takes the packet's reference
