@@ -4,6 +4,7 @@
 // corrected damped velocity of SPEC 5 item 4).
 #include <cmath>
 
+#include "demos/checkpoint.h"
 #include "demos/drawing.h"
 #include "demos/error_measures.h"
 #include "demos/particle_demo.h"
@@ -101,6 +102,11 @@ class CollisionDemo : public ParticleDemo {
   }
 
  private:
+  void saveExtra(StateWriter& out) const override { out.trail(trail_); }
+  void restoreExtra(StateReader& in) override {
+    trail_ = Trail(kTrailFrames);
+    in.trail(trail_);
+  }
   void record() { trail_.record(particles().position(0).cast<float>()); }
 
   double startHeight_ = 0;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ class Renderer;
 }
 
 namespace opensim::demos {
+
+class StateWriter;  // demos/checkpoint.h
+class StateReader;
 
 // The thesis's teaching overlays, on demand (`--show velocities,forces,springs,field`).
 struct Overlays {
@@ -75,6 +79,15 @@ class Demo {
   virtual double time() const = 0;
   // Short solver description for the overlay, e.g. "RK4, dt 0.01".
   virtual std::string solverLabel() const = 0;
+  // Checkpoints (demos/checkpoint.h): writes everything later steps and frames depend on
+  // that the constructor does not rebuild from the parameters (particles, time, random
+  // generators, lifetimes, trails...). restoreState reads it into a demo made with the same
+  // parameters, which then steps and draws exactly as the saved one would have. false: this
+  // demo cannot, and a chunk of its render replays from frame 0 instead (as exact, slower).
+  virtual bool saveState(StateWriter&) const { return false; }
+  virtual void restoreState(StateReader&) {
+    throw std::logic_error("restoreState: this demo has no checkpoints");
+  }
 };
 
 // How a demo measures its own error, so that its default solver can be chosen by measurement

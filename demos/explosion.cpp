@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "demos/checkpoint.h"
 #include "demos/drawing.h"
 #include "demos/error_measures.h"
 #include "demos/particle_demo.h"
@@ -86,6 +87,21 @@ class ExplosionDemo : public ParticleDemo {
       lastExplosion_ = time();
       nextExplosion_ += every_;
     }
+  }
+
+  void saveExtra(StateWriter& out) const override {
+    for (std::uint64_t word : rng_.state()) out.u64(word);
+    out.f64(nextExplosion_);
+    out.f64(lastExplosion_);
+    out.boolean(exploded_);
+  }
+  void restoreExtra(StateReader& in) override {
+    sim::Random::State s;
+    for (auto& word : s) word = in.u64();
+    rng_.setState(s);
+    nextExplosion_ = in.f64();
+    lastExplosion_ = in.f64();
+    exploded_ = in.boolean();
   }
 
  private:

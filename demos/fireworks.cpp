@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "demos/checkpoint.h"
 #include "demos/drawing.h"
 #include "demos/error_measures.h"
 #include "demos/particle_demo.h"
@@ -115,6 +116,25 @@ class FireworksDemo : public ParticleDemo {
       ps.setLifetime(i, ps.lifetime(i) - fade_ * dt);
       if (ps.lifetime(i) < 0) initialize(i);
     }
+  }
+
+  void saveExtra(StateWriter& out) const override {
+    for (std::uint64_t word : rng_.state()) out.u64(word);
+    out.vector(bornAt_);
+    std::vector<double> born;
+    for (const auto& v : bornVelocity_) born.insert(born.end(), {v.x(), v.y(), v.z()});
+    out.vector(born);
+  }
+  void restoreExtra(StateReader& in) override {
+    sim::Random::State s;
+    for (auto& word : s) word = in.u64();
+    rng_.setState(s);
+    const size_t n = size_t(particles().size());
+    bornAt_ = in.doubles(n, "fireworks birth times");
+    const auto born = in.doubles(3 * n, "fireworks birth velocities");
+    bornVelocity_.resize(n);
+    for (size_t i = 0; i < n; ++i)
+      bornVelocity_[i] = {born[3 * i], born[3 * i + 1], born[3 * i + 2]};
   }
 
  private:

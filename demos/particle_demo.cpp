@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "demos/checkpoint.h"
 #include "io/mesh_io.h"
 #include "render/interrupt.h"
 #include "sim/forces.h"
@@ -86,6 +87,52 @@ void ParticleDemo::checkState(double dt) const {
       << "; parameters: " << parameters_
       << "; try a smaller dt or another integrator (implicit-euler is stable at any step)";
   throw DivergenceError(msg.str());
+}
+
+bool ParticleDemo::saveState(StateWriter& out) const {
+  const sim::ParticleSystem& ps = sim_.particles();
+  out.u64(std::uint64_t(ps.size()));
+  out.f64(ps.time());
+  out.matrix(ps.positions());
+  out.matrix(ps.velocities());
+  out.vector(ps.masses());
+  out.vector(ps.charges());
+  out.vector(ps.lifetimes());
+  out.text(std::string(ps.blockedFlags().begin(), ps.blockedFlags().end()));
+  out.f64(sim_.solver().adaptiveStep());
+  saveExtra(out);
+  return true;
+}
+
+void ParticleDemo::restoreState(StateReader& in) {
+  sim::ParticleSystem& ps = sim_.particles();
+  const std::uint64_t n = in.u64();
+  if (n < std::uint64_t(ps.size()) || n > 100'000'000) {
+    in.fail(std::to_string(n) + " particles, but this demo starts with " +
+            std::to_string(ps.size()) + " (a checkpoint of other parameters?)");
+  }
+  while (std::uint64_t(ps.size()) < n) ps.add(Eigen::Vector3d::Zero());  // born since the start
+  ps.setTime(in.f64());
+  Eigen::Matrix3Xd x = ps.positions(), v = ps.velocities();
+  Eigen::VectorXd mass = ps.masses(), charge = ps.charges(), life = ps.lifetimes();
+  in.matrix(x, "positions");
+  in.matrix(v, "velocities");
+  in.vector(mass, "masses");
+  in.vector(charge, "charges");
+  in.vector(life, "lifetimes");
+  const std::string blocked = in.text();
+  if (blocked.size() != n)
+    in.fail("blocked flags for " + std::to_string(blocked.size()) + " particles");
+  for (int i = 0; i < ps.size(); ++i) {
+    ps.setMass(i, mass[i]);
+    blocked[size_t(i)] ? ps.block(i) : ps.unblock(i);
+    ps.setCharge(i, charge[i]);
+    ps.setLifetime(i, life[i]);
+  }
+  ps.positions() = x;  // the saved bits, blocked particles' zero velocities included
+  ps.velocities() = v;
+  sim_.solver().resumeAdaptive(in.f64(), ps.size());
+  restoreExtra(in);
 }
 
 std::string ParticleDemo::solverLabel() const {

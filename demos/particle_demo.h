@@ -44,6 +44,12 @@ class ParticleDemo : public Demo {
 
   const sim::Simulation& simulation() const override { return sim_; }
 
+  // The particle system (every per-particle array, time) and the adaptive solver's next
+  // step, then saveExtra: a subclass with state of its own (random generators, timelines,
+  // trails) writes it there.
+  bool saveState(StateWriter& out) const override;
+  void restoreState(StateReader& in) override;
+
  protected:
   // ss.createFromMesh(mesh, SPRINGSYSTEM_USE_MESH_SIZE, ks, kd): a particle of `mass` per
   // vertex, a spring per unique edge with the edge's mesh length at rest, and their force.
@@ -52,6 +58,9 @@ class ParticleDemo : public Demo {
 
   // Called after every solver step (lifetimes, timelines); the default does nothing.
   virtual void afterStep(double /*dt*/) {}
+  // A subclass's own state for checkpoints, read back in the same order.
+  virtual void saveExtra(StateWriter&) const {}
+  virtual void restoreExtra(StateReader&) {}
 
   sim::Simulation sim_;
   double maxDt_;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "demos/checkpoint.h"
 #include "demos/drawing.h"
 #include "demos/error_measures.h"
 #include "demos/particle_demo.h"
@@ -137,6 +138,18 @@ class PlanetsDemo : public ParticleDemo {
     mergeTime_ = time();
     ps.block(0);
     ps.block(1);
+  }
+
+  void saveExtra(StateWriter& out) const override {
+    out.boolean(merged_);
+    out.f64(mergeTime_);
+    out.trail(trail_);
+  }
+  void restoreExtra(StateReader& in) override {
+    merged_ = in.boolean();
+    mergeTime_ = in.f64();
+    trail_ = Trail(kTrailFrames);
+    in.trail(trail_);
   }
 
  private:

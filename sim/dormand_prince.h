@@ -48,6 +48,12 @@ class DormandPrince {
   // The step the next advance() tries first (0: it picks one); reset() forgets it.
   double nextStep() const { return nextStep_; }
   void reset() { nextStep_ = 0.0; }
+  // A checkpoint's continuation: the step to try next for a problem of `size` components
+  // (6 per particle), as nextStep() and the size were when it was saved.
+  void resume(double nextStep, Eigen::Index size) {
+    nextStep_ = nextStep;
+    size_ = size;
+  }
 
  private:
   void noteSize(Eigen::Index size);

@@ -105,6 +105,12 @@ class Solver {
   const Tolerances& tolerances() const { return tolerances_; }
   void setAdaptive(bool adaptive) { adaptive_ = adaptive; }
   bool adaptive() const { return adaptive_; }
+  // The adaptive method's memory between advances (its next trial step), for checkpoints:
+  // resumeAdaptive(adaptiveStep(), n) makes the next advance of n particles the same as here.
+  double adaptiveStep() const { return dopri_.nextStep(); }
+  void resumeAdaptive(double nextStep, int particles) {
+    dopri_.resume(nextStep, 6 * Eigen::Index(particles));
+  }
 
   // Steps, rejections, force evaluations and Jacobians since construction or resetStats().
   const SolverStats& stats() const { return stats_; }
