@@ -9,10 +9,12 @@
 #include <sstream>
 
 #include "demos/accuracy_command.h"
+#include "demos/chunks.h"
 #include "demos/cli_numbers.h"
 #include "demos/compare_command.h"
 #include "demos/demo.h"
 #include "demos/gallery.h"
+#include "demos/plan_command.h"
 #include "demos/plots.h"
 #include "demos/progress.h"
 #include "demos/render_job.h"
@@ -339,10 +341,18 @@ int main(int argc, char** argv) {
                    "X for every demo, or NAME=X for one (repeatable)")
       ->allow_extra_args(false)
       ->take_all();
+  od::ChunkOptions chunks;  // --frames, --checkpoint-every, --resume (demos/chunks.h)
+  od::addChunkOptions(*render, chunks);
   render->callback([&] {
     if (seconds > 0) options.seconds = seconds;
     options.gl = opensim::render::parseGlBackend(gl);
     options.video = !noVideo;
+    if (chunks.active()) {
+      if (!stills.empty() || !tolerance.empty())
+        throw od::ParamError("--frames: --stills and --tolerance are not for chunked renders");
+      exitCode = od::renderChunk(names, options, show, chunks);
+      return;
+    }
     exitCode = runRender(names, options, show, stills, tolerance);
   });
 
@@ -350,6 +360,8 @@ int main(int argc, char** argv) {
   od::addSceneCommands(app, [&](int code) { exitCode = code; });
   od::addBenchCommand(app, [&](int code) { exitCode = code; });
   od::addRunsCommand(app, [&](int code) { exitCode = code; });
+  od::addConcatCommand(app, [&](int code) { exitCode = code; });
+  od::addPlanCommand(app, [&](int code) { exitCode = code; });
 
   // An unknown command is named as such (CLI11 would say "A subcommand is required").
   const auto known = [&](const char* name) {

@@ -23,6 +23,8 @@ packages=(
   libtomlplusplus-dev libmuparser-dev             # scene files (TOML) and their expressions
   pybind11-dev python3-dev python3-numpy          # the Python module (python/)
   python3-pytest jupyter-nbconvert python3-ipykernel python3-matplotlib  # its tests, notebooks
+  parallel slurmctld slurmd slurm-client munge    # the distributed tests: opensim plan's engines
+  python3-yaml                                    # ... and its Kubernetes YAML, parsed
 )
 missing=()
 for p in "${packages[@]}"; do
