@@ -124,7 +124,7 @@ int concatMp4(const std::filesystem::path& out, const std::vector<std::filesyste
       }
       if (!start) {
         if (!(packet->flags & AV_PKT_FLAG_KEY)) fail(name, "does not start with a keyframe");
-        start = packet->dts;
+        start = packet->pts;  // the keyframe's: a closed GOP shows nothing before it
       }
       end = std::max(end, packet->pts + packet->duration - *start);
       packet->pts += offset - *start;

@@ -20,8 +20,8 @@ struct VideoOptions {
                                     // with a warning on stderr
   int queueFrames = 3;              // frames buffered between the caller and the encoder
   int encoderThreads = 0;           // 0 = the encoder's own choice
-  // Frames per closed GOP (0: fps, one second). Each GOP is encoded by a fresh encoder
-  // without B-frames, so its bytes depend only on its own frames and these options: a
+  // Frames per closed GOP (0: fps, one second). Each GOP is encoded by a fresh encoder,
+  // so its bytes depend only on its own frames and these options: a
   // render split at GOP boundaries (`opensim render --frames A:B`) and joined again
   // (`opensim concat`) is the same video as one made in one go.
   int gopFrames = 0;

@@ -119,7 +119,6 @@ void VideoEncoder::openCodec() {
   codec_->time_base = AVRational{1, options_.fps};
   codec_->framerate = AVRational{options_.fps, 1};
   codec_->gop_size = gopFrames_;  // every GOP starts with a keyframe of its own encoder
-  codec_->max_b_frames = 0;       // decode order = display order: GOPs join without a dts gap
   codec_->thread_count = options_.encoderThreads;
   codec_->colorspace = AVCOL_SPC_BT709;
   codec_->color_primaries = AVCOL_PRI_BT709;

@@ -47,13 +47,17 @@ class Chunks : public ::testing::Test {
  protected:
   static fs::path root;
   static fs::path single;  // `opensim render fireworks`: the reference video
+  static opensim::testing::ProgramRun reference;
   static void SetUpTestSuite() {
     root = opensim::testing::freshFolder("chunks");
-    const auto r = run("-q render fireworks --out " + (root / "single").string() + kSize);
-    ASSERT_EQ(r.exitCode, 0) << r.output;
+    reference = run("-q render fireworks --out " + (root / "single").string() + kSize);
     single = root / "single" / "fireworks" / "fireworks.mp4";
   }
+  static void TearDownTestSuite() { fs::remove_all(root); }
+  // A failure here fails each test (in SetUpTestSuite it would only skip them).
+  void SetUp() override { ASSERT_EQ(reference.exitCode, 0) << reference.output; }
 };
+opensim::testing::ProgramRun Chunks::reference{-1, ""};
 fs::path Chunks::root, Chunks::single;
 
 TEST_F(Chunks, TwoChunksJoinedAreTheSingleRenderFrameForFrame) {

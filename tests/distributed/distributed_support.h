@@ -3,6 +3,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -13,7 +14,9 @@
 namespace opensim::testing {
 
 inline std::filesystem::path freshFolder(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("opensim_distributed_" + name);
+  // One per process: ctest runs each test in its own process, several at once.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("opensim_distributed_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
