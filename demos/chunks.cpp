@@ -6,10 +6,10 @@
 #include <cstdlib>
 #include <map>
 
+#include "app/progress.h"
+#include "app/run_record.h"
 #include "demos/checkpoint.h"
 #include "demos/frame_source.h"
-#include "demos/progress.h"
-#include "demos/run_record.h"
 #include "render/context.h"
 #include "render/interrupt.h"
 #include "render/mp4_concat.h"

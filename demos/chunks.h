@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "demos/render_job.h"
+#include "app/render_job.h"
 
 namespace opensim::demos {
 

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "app/cli_numbers.h"
 #include "base/output_file.h"
 #include "demos/chunks.h"
-#include "demos/cli_numbers.h"
 #include "demos/demo.h"
 #include "demos/frame_source.h"
 

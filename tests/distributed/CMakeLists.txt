@@ -7,7 +7,7 @@ add_executable(opensim_distributed_tests
   chunks_test.cpp
   plan_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/render/video_decode.cpp)
-target_link_libraries(opensim_distributed_tests PRIVATE opensim::demos PkgConfig::DISTRIBUTED_TEST_FFMPEG
+target_link_libraries(opensim_distributed_tests PRIVATE opensim::app PkgConfig::DISTRIBUTED_TEST_FFMPEG
                       GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_distributed_tests PRIVATE OPENSIM_PROGRAM="$<TARGET_FILE:opensim>"
   OPENSIM_DISTRIBUTED_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

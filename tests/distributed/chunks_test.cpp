@@ -11,8 +11,8 @@
 #include <regex>
 #include <thread>
 
+#include "app/run_record.h"
 #include "demos/demo.h"
-#include "demos/run_record.h"
 #include "sim/simulation.h"
 #include "tests/distributed/distributed_support.h"
 #include "tests/render/video_decode.h"
