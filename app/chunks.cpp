@@ -1,4 +1,4 @@
-#include "demos/chunks.h"
+#include "app/chunks.h"
 
 #include <algorithm>
 #include <chrono>

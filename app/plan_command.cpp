@@ -1,11 +1,11 @@
-#include "demos/plan_command.h"
+#include "app/plan_command.h"
 
 #include <cstdio>
 #include <sstream>
 
+#include "app/chunks.h"
 #include "app/cli_numbers.h"
 #include "base/output_file.h"
-#include "demos/chunks.h"
 #include "demos/demo.h"
 #include "demos/frame_source.h"
 
