@@ -9,9 +9,11 @@
 #include <sstream>
 
 #include "app/accuracy_command.h"
+#include "app/chunks.h"
 #include "app/cli_numbers.h"
 #include "app/compare_command.h"
 #include "app/gallery.h"
+#include "app/plan_command.h"
 #include "app/plots.h"
 #include "app/progress.h"
 #include "app/render_job.h"
@@ -355,11 +357,19 @@ int main(int argc, char** argv) {
                    "X for every demo, or NAME=X for one (repeatable)")
       ->allow_extra_args(false)
       ->take_all();
+  od::ChunkOptions chunks;  // --frames, --checkpoint-every, --resume (demos/chunks.h)
+  od::addChunkOptions(*render, chunks);
   render->callback([&] {
     if (seconds > 0) options.seconds = seconds;
     options.gl = opensim::render::parseGlBackend(gl);
     options.quality = opensim::render::parseQuality(quality);
     options.video = !noVideo;
+    if (chunks.active()) {
+      if (!stills.empty() || !tolerance.empty())
+        throw od::ParamError("--frames: --stills and --tolerance are not for chunked renders");
+      exitCode = od::renderChunk(names, options, show, chunks);
+      return;
+    }
     exitCode = runRender(names, options, show, stills, tolerance);
   });
 
@@ -367,6 +377,8 @@ int main(int argc, char** argv) {
   od::addSceneCommands(app, [&](int code) { exitCode = code; });
   od::addBenchCommand(app, [&](int code) { exitCode = code; });
   od::addRunsCommand(app, [&](int code) { exitCode = code; });
+  od::addConcatCommand(app, [&](int code) { exitCode = code; });
+  od::addPlanCommand(app, [&](int code) { exitCode = code; });
 
   // An unknown command is named as such (CLI11 would say "A subcommand is required").
   const auto known = [&](const char* name) {

@@ -21,6 +21,7 @@ add_library(opensim_render
   interrupt.cpp
   async_readback.cpp
   frame_pipeline.cpp
+  mp4_concat.cpp
   mp4_writer.cpp
   quality.cpp
   renderer.cpp
