@@ -150,6 +150,44 @@ ImplicitEuler& Solver::implicitWorkspace() {
   return *implicit_.workspace;
 }
 
+// The explicit stages (sim/ode_core.h) on a particle system: y = (x, v) and the rate
+// (v_s, a_s), whose x part is the stage's own velocity (kx points at it: nothing copied).
+struct Solver::ParticleStages {
+  Solver& solver;
+  const ParticleSystem& system;
+  const ForceSet& forces;
+  Eigen::Matrix3Xd &x, &v;
+  const Eigen::Matrix3Xd* kx;
+  void rateAtY(double t) {
+    solver.accelerations(system, forces, x, v, t, solver.acc_);
+    kx = &v;
+  }
+  void rateAtStage(double t) {
+    solver.accelerations(system, forces, solver.xs_, solver.vs_, t, solver.acc_);
+    kx = &solver.vs_;
+  }
+  void toStage(double c) {  // xs_ first: kx may be vs_
+    solver.xs_ = x + c * *kx;
+    solver.vs_ = v + c * solver.acc_;
+  }
+  void advance(double c) {
+    x += c * *kx;
+    v += c * solver.acc_;
+  }
+  void startSum() {
+    solver.sumX_ = *kx;
+    solver.sumV_ = solver.acc_;
+  }
+  void addToSum(double w) {
+    solver.sumX_ += w * *kx;
+    solver.sumV_ += w * solver.acc_;
+  }
+  void finish(double c) {
+    x += c * (solver.sumX_ + *kx);
+    v += c * (solver.sumV_ + solver.acc_);
+  }
+};
+
 void Solver::step(ParticleSystem& system, const ForceSet& forces, double dt) {
   stepWith(method_, system, forces, dt);
 }
@@ -177,18 +215,20 @@ void Solver::stepWith(Integrator method, ParticleSystem& system, const ForceSet&
   // Same-size resizes are no-ops: no allocation once the system's size is stable.
   xs_.resize(3, n);
   vs_.resize(3, n);
+  ParticleStages stages{*this, system, forces, x, v, &v};
   switch (method) {
     case Integrator::Euler:
-      accelerations(system, forces, x, v, t, acc_);
-      x += h * v;
-      v += h * acc_;
+      explicit_stages::euler(stages, t, h);
       break;
-    case Integrator::SymplecticEuler:
-      accelerations(system, forces, x, v, t, acc_);
-      v += h * acc_;
-      x += h * v;
+    case Integrator::Midpoint:
+      explicit_stages::midpoint(stages, t, h);
+      break;
+    case Integrator::RK4:
+      explicit_stages::rk4(stages, t, h);
       break;
     case Integrator::Heun:  // k2 at (t + h, y + k1); y+ = y + (k1 + k2)/2
+      // Not explicit_stages::heun: v takes its two half kicks one at a time (one rounding
+      // more than v += h/2 (a1 + a2)), which the demos' state hashes keep.
       accelerations(system, forces, x, v, t, acc_);
       xs_ = x + h * v;
       vs_ = v + h * acc_;
@@ -197,37 +237,11 @@ void Solver::stepWith(Integrator method, ParticleSystem& system, const ForceSet&
       accelerations(system, forces, xs_, vs_, t + h, acc_);
       v += (0.5 * h) * acc_;
       break;
-    case Integrator::Midpoint:  // k2 at (t + h/2, y + k1/2); y+ = y + k2
+    case Integrator::SymplecticEuler:
       accelerations(system, forces, x, v, t, acc_);
-      xs_ = x + (0.5 * h) * v;
-      vs_ = v + (0.5 * h) * acc_;
-      accelerations(system, forces, xs_, vs_, t + 0.5 * h, acc_);
-      x += h * vs_;
       v += h * acc_;
+      x += h * v;
       break;
-    case Integrator::RK4: {
-      // k's are position increments h v_s, l's velocity increments h a_s; sumX_ and sumV_
-      // hold v1 + 2 v2 + 2 v3 + v4 and a1 + 2 a2 + 2 a3 + a4.
-      accelerations(system, forces, x, v, t, acc_);
-      sumX_ = v;
-      sumV_ = acc_;
-      xs_ = x + (0.5 * h) * v;
-      vs_ = v + (0.5 * h) * acc_;
-      accelerations(system, forces, xs_, vs_, t + 0.5 * h, acc_);
-      sumX_ += 2.0 * vs_;
-      sumV_ += 2.0 * acc_;
-      xs_ = x + (0.5 * h) * vs_;  // uses v2 before vs_ becomes v3
-      vs_ = v + (0.5 * h) * acc_;
-      accelerations(system, forces, xs_, vs_, t + 0.5 * h, acc_);
-      sumX_ += 2.0 * vs_;
-      sumV_ += 2.0 * acc_;
-      xs_ = x + h * vs_;
-      vs_ = v + h * acc_;
-      accelerations(system, forces, xs_, vs_, t + h, acc_);
-      x += (h / 6.0) * (sumX_ + vs_);  // the last stage's weight-1 terms, fused
-      v += (h / 6.0) * (sumV_ + acc_);
-      break;
-    }
     case Integrator::VelocityVerlet:
       // Kick-drift-kick. The second evaluation needs a velocity at t + h for velocity-
       // dependent forces; the Euler predictor v + h a keeps the method second order there
@@ -249,53 +263,6 @@ void step(Integrator method, ParticleSystem& system, const ForceSet& forces, dou
   thread_local Solver solver;
   solver.setMethod(method);
   solver.step(system, forces, dt);
-}
-
-Eigen::VectorXd solveOdeStep(Integrator method, const OdeFunction& f, double t,
-                             const Eigen::VectorXd& y, double h) {
-  checkStep(h, "solveOdeStep");
-  switch (method) {
-    case Integrator::Euler:
-      return y + h * f(t, y);
-    case Integrator::Heun: {
-      const Eigen::VectorXd k1 = h * f(t, y);
-      const Eigen::VectorXd k2 = h * f(t + h, y + k1);
-      return y + 0.5 * (k1 + k2);
-    }
-    case Integrator::Midpoint: {
-      const Eigen::VectorXd k1 = h * f(t, y);
-      return y + h * f(t + 0.5 * h, y + 0.5 * k1);
-    }
-    case Integrator::RK4: {
-      const Eigen::VectorXd k1 = h * f(t, y);
-      const Eigen::VectorXd k2 = h * f(t + 0.5 * h, y + 0.5 * k1);
-      const Eigen::VectorXd k3 = h * f(t + 0.5 * h, y + 0.5 * k2);
-      const Eigen::VectorXd k4 = h * f(t + h, y + k3);
-      return y + (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0;
-    }
-    case Integrator::Dopri5: {
-      DormandPrince dopri;
-      SolverStats stats;
-      Eigen::VectorXd out = y;
-      dopri.step([&f](double s, const Eigen::VectorXd& z, Eigen::VectorXd& dz) { dz = f(s, z); }, t,
-                 out, h, stats);
-      return out;
-    }
-    case Integrator::SymplecticEuler:
-    case Integrator::VelocityVerlet:
-    case Integrator::ImplicitEuler:
-      break;
-  }
-  throw std::invalid_argument(std::string("solveOdeStep: ") + std::string(name(method)) +
-                              " needs a position/velocity system; step a ParticleSystem with "
-                              "it, or use euler, heun, midpoint, rk4 or dopri5 for y' = f(t, y)");
-}
-
-Eigen::VectorXd solveOde(Integrator method, const OdeFunction& f, double t0,
-                         const Eigen::VectorXd& y0, double h, int steps) {
-  Eigen::VectorXd y = y0;
-  for (int s = 0; s < steps; ++s) y = solveOdeStep(method, f, t0 + s * h, y, h);
-  return y;
 }
 
 }  // namespace opensim::sim

@@ -111,6 +111,7 @@ class Solver {
   void resetStats() { stats_ = {}; }
 
  private:
+  struct ParticleStages;  // the explicit stages on x and v (sim/integrator.cpp)
   void stepWith(Integrator method, ParticleSystem& system, const ForceSet& forces, double dt);
   // a = F(x, v, t) / m into acc_ (blocked particles have inverse mass 0).
   void accelerations(const ParticleSystem& system, const ForceSet& forces,
@@ -140,9 +141,9 @@ void step(Integrator method, ParticleSystem& system, const ForceSet& forces, dou
 
 // A plain first-order ODE y' = f(t, y).
 using OdeFunction = std::function<Eigen::VectorXd(double t, const Eigen::VectorXd& y)>;
-// y(t + h) by one step of `method` (Dopri5: one fixed step). Throws std::invalid_argument for
-// the position/velocity methods (symplectic Euler, velocity Verlet, implicit Euler) and for a
-// bad h.
+// y(t + h) by one step of `method` (Dopri5: one fixed step), on an OdeSolver. Throws
+// std::invalid_argument for the position/velocity methods (symplectic Euler, velocity Verlet,
+// implicit Euler) and for a bad h.
 Eigen::VectorXd solveOdeStep(Integrator method, const OdeFunction& f, double t,
                              const Eigen::VectorXd& y, double h);
 // `steps` steps of size h from (t0, y0).

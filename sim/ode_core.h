@@ -42,64 +42,105 @@ struct SolverStats {
   SolverStats& operator+=(const SolverStats& o);
 };
 
-// Euler, Heun, midpoint and RK4 steps, y in place (thesis 3.3, SPEC 2.2).
+// The explicit Runge-Kutta methods, each written once for every state (thesis 3.3, SPEC
+// 2.2). A Stages object holds the state y, a stage state s, the latest rate k and a running
+// sum of rates, and does
+//   rateAtY(t): k = f(t, y)        rateAtStage(t): k = f(t, s)
+//   toStage(c): s = y + c k        advance(c):     y += c k
+//   startSum(): sum = k            addToSum(w):    sum += w k     finish(c): y += c (sum + k)
+// DenseStages (below, for ExplicitCore) keeps one Eigen state; Solver's ParticleStages
+// (sim/integrator.cpp) keeps a particle system's x and v, the x part of whose rate is the
+// stage's own velocity, so nothing is copied. Each operation is one fused expression.
+namespace explicit_stages {
+template <class Stages>
+void euler(Stages& s, double t, double h) {
+  s.rateAtY(t);
+  s.advance(h);
+}
+template <class Stages>  // y+ = y + h (k1 + k2) / 2, k2 at (t + h, y + h k1)
+void heun(Stages& s, double t, double h) {
+  s.rateAtY(t);
+  s.startSum();
+  s.toStage(h);
+  s.rateAtStage(t + h);
+  s.finish(0.5 * h);
+}
+template <class Stages>  // y+ = y + h k2, k2 at (t + h/2, y + h k1 / 2)
+void midpoint(Stages& s, double t, double h) {
+  s.rateAtY(t);
+  s.toStage(0.5 * h);
+  s.rateAtStage(t + 0.5 * h);
+  s.advance(h);
+}
+template <class Stages>  // y+ = y + h/6 ((k1 + 2 k2 + 2 k3) + k4): the sum kept as it goes
+void rk4(Stages& s, double t, double h) {
+  s.rateAtY(t);
+  s.startSum();
+  s.toStage(0.5 * h);
+  s.rateAtStage(t + 0.5 * h);
+  s.addToSum(2.0);
+  s.toStage(0.5 * h);
+  s.rateAtStage(t + 0.5 * h);
+  s.addToSum(2.0);
+  s.toStage(h);
+  s.rateAtStage(t + h);
+  s.finish(h / 6.0);
+}
+}  // namespace explicit_stages
+
+// Euler, Heun, midpoint and RK4 steps of y' = f(t, y), y in place, on the stages above.
+// flatten: the stages and f inline into one body (in a large translation unit GCC's growth
+// limits left the small stage calls out of line: a fixed-size Vector4d RK4 step measured
+// 2.3x slower in bench/accuracy, 1.01x odeint's time with it).
 template <class State>
 class ExplicitCore {
  public:
   template <class Rhs>
-  void euler(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
-    k1_.resizeLike(y);
-    f(t, y, k1_);
-    y += h * k1_;
-    count(stats, 1);
-  }
-  template <class Rhs>  // y+ = y + h (k1 + k2) / 2, k2 at (t + h, y + h k1)
-  void heun(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
-    size(y);
-    f(t, y, k1_);
-    tmp_ = y + h * k1_;
-    f(t + h, tmp_, k2_);
-    y += (0.5 * h) * (k1_ + k2_);
-    count(stats, 2);
-  }
-  template <class Rhs>  // y+ = y + h k2, k2 at (t + h/2, y + h k1 / 2)
-  void midpoint(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
-    size(y);
-    f(t, y, k1_);
-    tmp_ = y + (0.5 * h) * k1_;
-    f(t + 0.5 * h, tmp_, k2_);
-    y += h * k2_;
-    count(stats, 2);
+  [[gnu::flatten]] void euler(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
+    auto s = stages(f, y, stats);
+    explicit_stages::euler(s, t, h);
   }
   template <class Rhs>
-  void rk4(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
-    size(y);
-    f(t, y, k1_);
-    tmp_ = y + (0.5 * h) * k1_;
-    f(t + 0.5 * h, tmp_, k2_);
-    tmp_ = y + (0.5 * h) * k2_;
-    f(t + 0.5 * h, tmp_, k3_);
-    tmp_ = y + h * k3_;
-    f(t + h, tmp_, k4_);
-    // One fused expression: with k4 last (y + h/6 (k1 + 2 k2 + 2 k3) first) it measured 5-7%
-    // slower in bench/accuracy, and as two updates of y 30% slower.
-    y += (h / 6.0) * (k1_ + 2.0 * (k2_ + k3_) + k4_);
-    count(stats, 4);
+  [[gnu::flatten]] void heun(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
+    auto s = stages(f, y, stats);
+    explicit_stages::heun(s, t, h);
+  }
+  template <class Rhs>
+  [[gnu::flatten]] void midpoint(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
+    auto s = stages(f, y, stats);
+    explicit_stages::midpoint(s, t, h);
+  }
+  template <class Rhs>
+  [[gnu::flatten]] void rk4(Rhs&& f, double t, State& y, double h, SolverStats& stats) {
+    auto s = stages(f, y, stats);
+    explicit_stages::rk4(s, t, h);
   }
 
  private:
-  void size(const State& y) {
-    k1_.resizeLike(y);
-    k2_.resizeLike(y);
-    k3_.resizeLike(y);
-    k4_.resizeLike(y);
-    tmp_.resizeLike(y);
-  }
-  static void count(SolverStats& stats, int evaluations) {
-    stats.evaluations += evaluations;
+  template <class Rhs>
+  struct DenseStages {
+    Rhs& f;
+    State& y;
+    State &k, &s, &sum;
+    SolverStats& stats;
+    void rateAtY(double t) { f(t, y, k), ++stats.evaluations; }
+    void rateAtStage(double t) { f(t, s, k), ++stats.evaluations; }
+    void toStage(double c) { s = y + c * k; }
+    void advance(double c) { y += c * k; }
+    void startSum() { sum = k; }
+    void addToSum(double w) { sum += w * k; }
+    void finish(double c) { y += c * (sum + k); }
+  };
+  // The stages of one step of y (counted as accepted), the buffers sized like y.
+  template <class Rhs>
+  DenseStages<Rhs> stages(Rhs& f, State& y, SolverStats& stats) {
+    k_.resizeLike(y);
+    s_.resizeLike(y);
+    sum_.resizeLike(y);
     ++stats.accepted;
+    return {f, y, k_, s_, sum_, stats};
   }
-  State k1_, k2_, k3_, k4_, tmp_;
+  State k_, s_, sum_;
 };
 
 // The Dormand-Prince 5(4) pair (Hairer, Norsett & Wanner I, Table II.5.2); see
