@@ -104,8 +104,22 @@ void plotWorkPrecision(const HardCase& hardCase, std::span<const SweepPoint> poi
     plotAgainst(2, "force evaluations");
   }
   gp << "unset multiplot\n";
-  writeFileAtomic(dir / (name + ".gp"), gp.str());
+  runGnuplot(dir, name, gp.str());
+}
 
+std::string gnuplotString(const std::string& text) {
+  return quoted(text);
+}
+
+void runGnuplot(const fs::path& dir, const std::string& name, const std::string& script) {
+  if (!gnuplotAvailable()) {
+    throw std::runtime_error("gnuplot was not found on the PATH (or does not run): it draws " +
+                             name +
+                             ".png. Install it (Debian: apt-get install gnuplot-nox, listed in "
+                             "scripts/install-deps.sh) and run again");
+  }
+  fs::create_directories(dir);
+  writeFileAtomic(dir / (name + ".gp"), script);
   const fs::path log = dir / (name + ".gnuplot.log");
   const std::string command = "cd " + quoted(dir.string()) + " && gnuplot " + quoted(name + ".gp") +
                               " > " + quoted(log.filename().string()) + " 2>&1";

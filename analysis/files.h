@@ -30,4 +30,12 @@ bool gnuplotAvailable();
 void plotWorkPrecision(const HardCase& hardCase, std::span<const SweepPoint> points,
                        const std::filesystem::path& dir);
 
+// text as a gnuplot single-quoted string.
+std::string gnuplotString(const std::string& text);
+// Writes dir/<name>.gp (a script whose output is '<name>.png.tmp') and runs gnuplot on it in
+// dir; the picture reaches dir/<name>.png through the output writer. Throws
+// std::runtime_error with gnuplot's message when it fails, or when gnuplot is missing.
+void runGnuplot(const std::filesystem::path& dir, const std::string& name,
+                const std::string& script);
+
 }  // namespace opensim::analysis

@@ -145,6 +145,18 @@ std::string cheapestTable(const Report& r) {
   return out.str();
 }
 
+// The repeat rule behind every wall time of the report (analysis::measure).
+std::string timingRule(double minSeconds) {
+  if (!(minSeconds > 0.0))
+    return "**Timings.** Quick run: each point ran once, so its wall time is a single timing.\n\n";
+  return "**Timings.** A point's wall time is that of the stepping alone (not the scene's "
+         "setup): each point is run again until its timed runs add up to at least " +
+         number(1e3 * minSeconds, "%.0f") + " ms (at most " + std::to_string(kMaxRepeats) +
+         " runs, or 50 times that in wall time with the setup), and its fastest run is its time "
+         "(as SciML's work-precision diagrams do): a short run is then not timed by the clock's "
+         "resolution, a cold cache or the other processes of a loaded machine.\n\n";
+}
+
 }  // namespace
 
 void writeReport(const Report& report, const fs::path& dir, const std::string& command) {
@@ -169,7 +181,9 @@ void writeReport(const Report& report, const fs::path& dir, const std::string& c
      << "[tunnelling.csv](tunnelling.csv). The peer comparison with Boost.Odeint is in "
      << "[peer_odeint.md](peer_odeint.md) (written by `opensim_accuracy_bench`). Each demo's "
      << "solver, chosen by measurement with its own error measure, is in [demos.md](demos.md) "
-     << "(written by `opensim bench demos`).\n\n"
+     << "(written by `opensim bench demos`); each demo's total energy against time for its "
+        "solver and the methods beside it in [energy.md](energy.md) (written by `opensim bench "
+        "energy`).\n\n"
      << findingsMarkdown(report) << "\n## The hard cases\n\n";
   for (const HardCase& c : report.cases)
     md << "- **" << c.name << "**: " << c.description << ". Error: " << c.errorMeasure << ".\n";
@@ -179,6 +193,7 @@ void writeReport(const Report& report, const fs::path& dir, const std::string& c
      << " tolerances a decade apart; dopri5-fixed is the same method at fixed steps. Runs that "
         "blew up (non-finite state, step-size underflow, error over the case's limit) count "
         "as unstable and are left out of the plots.\n\n"
+     << timingRule(report.cases.front().plan.minSeconds)
      << "## Observed orders\n\nMinus the log-log slope of error against force evaluations "
         "(for a fixed step, the slope against the step), over the longest run of stable points "
         "with error between each case's floor (round-off) and ceiling (pre-asymptotic). `-`: "

@@ -73,11 +73,20 @@ RunResult measure(const RunFunction& run, const SolverSetting& setting, double m
     first.note = e.what();
     return first;
   }
-  if (!first.stable || first.seconds >= minSeconds || first.seconds <= 0.0) return first;
-  // Repeat a short run so that the clock's resolution, warm-up and other processes do not
-  // dominate; the fastest repeat is the run's own cost.
-  const int repeats = int(std::min(1000.0, std::ceil(minSeconds / first.seconds)));
-  for (int r = 0; r < repeats; ++r) first.seconds = std::min(first.seconds, run(setting).seconds);
+  if (!first.stable || first.seconds <= 0.0) return first;
+  // Repeat until the timed runs add up to minSeconds, so that the clock's resolution, warm-up
+  // and other processes do not set a short run's time; its cost is the fastest repeat. Setup
+  // is not timed but takes time too: stop after 50 minSeconds of wall time in all.
+  const auto start = std::chrono::steady_clock::now();
+  const auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  double timed = first.seconds;
+  for (int r = 1; timed < minSeconds && r < kMaxRepeats && wall() < 50.0 * minSeconds; ++r) {
+    const double s = run(setting).seconds;
+    timed += s;
+    first.seconds = std::min(first.seconds, s);
+  }
   return first;
 }
 

@@ -51,9 +51,9 @@ struct SweepPlan {
   double toleranceFactor = 0.1;
   double adaptiveInterval = 0.0;
   bool dopri5FixedToo = true;  // also sweep Dopri5 at fixed steps ("dopri5-fixed")
-  // Runs shorter than this are repeated about minSeconds / their time times (at most 1000);
-  // the fastest is kept.
-  double minSeconds = 2e-3;
+  // Each point is run again until its timed runs add up to minSeconds (at most
+  // kMaxRepeats runs); the fastest run is its time (measure()).
+  double minSeconds = 20e-3;
 };
 
 struct SweepPoint {
@@ -66,7 +66,11 @@ struct SweepPoint {
 std::vector<SweepPoint> sweep(const std::string& caseName, const SweepPlan& plan,
                               const RunFunction& run);
 
-// Times `run` on `setting`, repeating short runs (see SweepPlan::minSeconds).
+// Times `run` on `setting`: runs it until the runs' timed seconds add up to minSeconds (or
+// kMaxRepeats runs, or 50 minSeconds of wall time with the untimed setup) and keeps the
+// fastest run's seconds, as SciML's work-precision diagrams do. Deterministic runs give the
+// same error every time; only the first run's is kept.
+inline constexpr int kMaxRepeats = 100000;
 RunResult measure(const RunFunction& run, const SolverSetting& setting, double minSeconds);
 
 // Observed order of one series (points of one label, as sweep() returns them): minus the
