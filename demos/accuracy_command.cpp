@@ -2,12 +2,15 @@
 
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 
 #include "analysis/files.h"
 #include "analysis/report.h"
 #include "demos/demo.h"
+#include "demos/energy_drift.h"
 #include "demos/solver_choice.h"
 
 namespace opensim::demos {
@@ -40,30 +43,94 @@ int runAccuracyBench(const AccuracyCommandArgs& args, std::ostream& out, std::os
   }
 }
 
+namespace {
+
+// The file's text, or "" when it cannot be read (not written yet).
+std::string readText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The demos named (every demo when none is); an unknown name throws ParamError.
+std::vector<const DemoInfo*> demosNamed(const std::vector<std::string>& names) {
+  std::vector<const DemoInfo*> demos;
+  if (names.empty()) {
+    for (const auto& d : registry()) demos.push_back(&d);
+  } else {
+    for (const auto& name : names) demos.push_back(&findDemo(name));
+  }
+  return demos;
+}
+
+}  // namespace
+
 int runDemoSolverBench(const DemoSolverArgs& args, std::ostream& out, std::ostream& err) {
   const std::filesystem::path folder = args.out.empty() ? defaultAccuracyFolder() : args.out;
   try {
-    std::vector<const DemoInfo*> demos;
-    if (args.names.empty()) {
-      for (const auto& d : registry()) demos.push_back(&d);
-    } else {
-      for (const auto& name : args.names) demos.push_back(&findDemo(name));
-    }
+    const std::vector<const DemoInfo*> demos = demosNamed(args.names);
     std::filesystem::create_directories(folder);
+    if (args.measure != "error" && args.measure != "visual")
+      throw ParamError("--measure: expected error or visual, got '" + args.measure + "'");
+    const bool visual = args.measure == "visual";
     const Assets assets = Assets::locate();
     std::vector<SolverChoice> choices;
     for (const DemoInfo* d : demos) {
-      choices.push_back(
-          chooseSolver(*d, assets, {d->accuracy.tolerance, 30, d->defaultSeconds, {}}));
+      ChoiceRequest request{d->accuracy.tolerance, 30, d->defaultSeconds, {}};
+      request.visual = visual;
+      choices.push_back(chooseSolver(*d, assets, request));
       out << choiceText(choices.back()) << std::flush;
     }
-    const std::string command = "opensim bench demos";
-    analysis::writeFileAtomic(folder / "demos.md", choicesMarkdown(choices, command));
-    analysis::writeFileAtomic(folder / "demos.csv", choicesCsv(choices));
+    const std::string command =
+        std::string("opensim bench demos") + (visual ? " --measure visual" : "");
+    const std::string before = readText(folder / "demos.md");
+    if (visual) {
+      analysis::writeFileAtomic(folder / "demos.md",
+                                withVisualSection(before, visualMarkdown(choices, command)));
+      analysis::writeFileAtomic(folder / "visual.csv", visualCsv(choices));
+    } else {
+      const std::string kept = visualSection(before);
+      analysis::writeFileAtomic(folder / "demos.md", choicesMarkdown(choices, command) +
+                                                         (kept.empty() ? "" : "\n" + kept));
+      analysis::writeFileAtomic(folder / "demos.csv", choicesCsv(choices));
+    }
     out << "report: " << (folder / "demos.md").string() << "\n";
     return 0;
   } catch (const std::exception& e) {
     err << "opensim bench demos: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+int runEnergyBench(const DemoSolverArgs& args, std::ostream& out, std::ostream& err) {
+  const std::filesystem::path folder = args.out.empty() ? defaultAccuracyFolder() : args.out;
+  try {
+    if (!analysis::gnuplotAvailable()) {
+      err << "opensim bench energy: gnuplot was not found on the PATH; it draws the energy "
+             "plots. Install it (Debian: apt-get install gnuplot-nox) and run again\n";
+      return 2;
+    }
+    std::filesystem::create_directories(folder / "energy");
+    const Assets assets = Assets::locate();
+    std::vector<EnergyDrift> drifts;
+    for (const DemoInfo* d : demosNamed(args.names)) {
+      auto drift = energyDrift(*d, assets, 30);
+      if (!drift) {
+        out << d->name << ": no force with a potential, skipped\n";
+        continue;
+      }
+      analysis::writeFileAtomic(folder / "energy" / (d->name + ".csv"), energyCsv(*drift));
+      plotEnergy(*drift, folder);
+      for (const auto& r : drift->runs)
+        out << d->name << ": " << r.label << ": energy change "
+            << analysis::number(EnergyDrift::relativeChange(r)) << "\n";
+      out << std::flush;
+      drifts.push_back(std::move(*drift));
+    }
+    analysis::writeFileAtomic(folder / "energy.md", energyMarkdown(drifts, "opensim bench energy"));
+    out << "report: " << (folder / "energy.md").string() << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    err << "opensim bench energy: " << e.what() << "\n";
     return 2;
   }
 }
@@ -95,8 +162,24 @@ void addBenchCommand(CLI::App& app, std::function<void(int)> setExit) {
   demos->add_option("names", demoArgs->names, "Demos (default: all)");
   demos->add_option("--out", demoArgs->out,
                     "Output folder (default: the source tree's docs/accuracy)");
+  demos->add_option("--measure", demoArgs->measure,
+                    "error: each demo's own error measure (default); visual: the FLIP of its "
+                    "rendered frames against the reference run's (demos.md's visual section, "
+                    "visual.csv)");
   demos->callback(
       [demoArgs, setExit] { setExit(runDemoSolverBench(*demoArgs, std::cout, std::cerr)); });
+
+  auto energyArgs = std::make_shared<DemoSolverArgs>();
+  CLI::App* energy = bench->add_subcommand(
+      "energy",
+      "Each demo's total energy against time (where its forces have a potential) for its "
+      "default solver, the methods just cheaper and dearer, and the reference; writes "
+      "energy.md, energy/<demo>.csv and plots/energy-<demo>.png");
+  energy->add_option("names", energyArgs->names, "Demos (default: all)");
+  energy->add_option("--out", energyArgs->out,
+                     "Output folder (default: the source tree's docs/accuracy)");
+  energy->callback(
+      [energyArgs, setExit] { setExit(runEnergyBench(*energyArgs, std::cout, std::cerr)); });
 }
 
 }  // namespace opensim::demos

@@ -32,13 +32,21 @@ int runAccuracyBench(const AccuracyCommandArgs& args, std::ostream& out, std::os
 struct DemoSolverArgs {
   std::filesystem::path out;       // empty: defaultAccuracyFolder()
   std::vector<std::string> names;  // empty: every demo
+  std::string measure = "error";   // "error" (each demo's own) or "visual" (FLIP of frames)
 };
 // `opensim bench demos`: chooses every demo's solver (demos/solver_choice.h) at its own
-// tolerance and default length, prints the tables and writes demos.md and demos.csv.
+// tolerance and default length, prints the tables and writes demos.md and demos.csv. With
+// --measure visual: by the visual measure, into demos.md's visual section and visual.csv
+// (each run keeps the other's part of demos.md).
 int runDemoSolverBench(const DemoSolverArgs& args, std::ostream& out, std::ostream& err);
 
-// Adds `bench accuracy` and `bench demos` to app (and `bench` itself unless another command added
-// it). When given, its callback runs the report and passes the exit code to setExit.
+// `opensim bench energy`: each demo's total energy against time for its default solver, the
+// methods just cheaper and dearer and the reference (demos/energy_drift.h); writes
+// energy.md, energy/<demo>.csv and plots/energy-<demo>.png.
+int runEnergyBench(const DemoSolverArgs& args, std::ostream& out, std::ostream& err);
+
+// Adds `bench accuracy`, `bench demos` and `bench energy` to app (and `bench` itself unless another
+// command added it). When given, its callback runs the report and passes the exit code to setExit.
 void addBenchCommand(CLI::App& app, std::function<void(int)> setExit);
 
 }  // namespace opensim::demos

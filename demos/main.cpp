@@ -103,15 +103,28 @@ std::vector<double> parseTimes(const std::string& list) {
   return times;
 }
 
-// "--tolerance X": a finite number > 0, or a ParamError naming the option and the value.
+// `--tolerance visual`: the visual measure (demos/visual_measure.h) instead of a number.
+constexpr double kVisualTolerance = -1;
+
+// "--tolerance X": a finite number > 0 or "visual", or a ParamError naming the option and
+// the value.
 double parseTolerance(const std::string& text) {
+  if (text == "visual") return kVisualTolerance;
   try {
     size_t used = 0;
     const double value = std::stod(text, &used);
     if (used == text.size() && std::isfinite(value) && value > 0) return value;
   } catch (const std::exception&) {
   }
-  throw od::ParamError("--tolerance: expected a number > 0 (e.g. 1e-4), got '" + text + "'");
+  throw od::ParamError("--tolerance: expected a number > 0 (e.g. 1e-4) or visual, got '" + text +
+                       "'");
+}
+
+std::string toleranceText(double tolerance) {
+  if (tolerance == kVisualTolerance) return "visual";
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", tolerance);
+  return text;
 }
 
 // Why no setting met the tolerance: the lowest error reached, and with what.
@@ -170,19 +183,19 @@ void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOpti
     if (od::verbosity() != od::Verbosity::Quiet)
       std::fprintf(stderr,
                    "opensim: %s: trying each integrator at 1 to 64 sub-steps a frame "
-                   "for --tolerance %g ...\n",
-                   d->name.c_str(), tolerance);
-    const auto choice = od::chooseSolver(
-        *d, assets, {tolerance, options.fps, seconds, od::settingsFor(*d, options.settings)});
+                   "for --tolerance %s ...\n",
+                   d->name.c_str(), toleranceText(tolerance).c_str());
+    od::ChoiceRequest request{tolerance, options.fps, seconds,
+                              od::settingsFor(*d, options.settings)};
+    request.visual = tolerance == kVisualTolerance;
+    const auto choice = od::chooseSolver(*d, assets, request);
     std::printf("%s", od::choiceText(choice).c_str());
     std::fflush(stdout);  // the tables before any error or progress line on stderr
     if (choice.pick()) {
       options.demoSettings[d->name] = choice.assignments();
     } else {
-      char tol[32];
-      std::snprintf(tol, sizeof tol, "%g", tolerance);
-      missed +=
-          "\n  " + d->name + " at " + tol + " (" + d->accuracy.what + "): " + closestMiss(choice);
+      missed += "\n  " + d->name + " at " + toleranceText(tolerance) + " (" + choice.measure +
+                "): " + closestMiss(choice);
     }
   }
   if (!missed.empty()) {
@@ -336,7 +349,9 @@ int main(int argc, char** argv) {
       ->add_option("--tolerance", tolerance,
                    "Choose each demo's integrator and sub-steps: the cheapest whose error "
                    "(the demo's own measure, see opensim list --params NAME) stays under X; "
-                   "X for every demo, or NAME=X for one (repeatable)")
+                   "X for every demo, or NAME=X for one (repeatable); X = visual: the "
+                   "cheapest whose frames a viewer cannot tell from the reference's (FLIP, "
+                   "docs/accuracy/demos.md)")
       ->allow_extra_args(false)
       ->take_all();
   render->callback([&] {
