@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <numeric>
 
-#include "demos/render_job.h"
+#include "app/render_job.h"
+#include "image/compare.h"
+#include "image/flip.h"
 #include "render/context.h"
-#include "render/image/compare.h"
-#include "render/image/flip.h"
 #include "render/renderer.h"
 
 namespace opensim::demos {

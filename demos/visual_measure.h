@@ -1,7 +1,7 @@
 // The visual measure of a demo's solver (issue 15): a run's frames against the reference
 // run's, rendered small without the title (whose solver line differs by design), with the
 // demo's default overlays, every kEveryNthFrame-th frame and the last, scored with LDR-FLIP
-// (render/image/flip.h) at the paper's default viewer. A run is indistinguishable from the
+// (image/flip.h) at the paper's default viewer. A run is indistinguishable from the
 // reference when, on every scored frame, the mean FLIP is at most bounds.mean and no pixel's
 // FLIP exceeds bounds.worst. chooseSolver (demos/solver_choice.h) sweeps with it for
 // `opensim bench demos --measure visual` and `opensim render --tolerance visual`.
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "demos/demo.h"
-#include "render/image/image.h"
+#include "image/image.h"
 
 namespace opensim::demos {
 
