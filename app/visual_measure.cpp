@@ -1,4 +1,4 @@
-#include "demos/visual_measure.h"
+#include "app/visual_measure.h"
 
 #include <algorithm>
 #include <numeric>
