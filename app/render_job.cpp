@@ -183,10 +183,6 @@ void preloadTextures(render::Renderer& renderer, const Assets& assets) {
   }
 }
 
-fs::path locateShaders() {
-  return locateDataFolder("shaders", "OPENSIM_SHADERS", "mesh.vert");
-}
-
 std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
                                     const RenderOptions& asked) {
   // --quality draft: its own MSAA samples (recorded in run.json as used).

@@ -64,7 +64,4 @@ void preloadTextures(render::Renderer& renderer, const Assets& assets);
 std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
                                     const RenderOptions& options);
 
-// The shaders folder: locateDataFolder("shaders", "OPENSIM_SHADERS", "mesh.vert").
-std::filesystem::path locateShaders();
-
 }  // namespace opensim::demos

@@ -44,6 +44,8 @@ struct Overlays {
 // the first that holds `probe`. None: the installed location, for the error to name.
 std::filesystem::path locateDataFolder(const std::string& name, const char* envVar,
                                        const std::filesystem::path& probe);
+// The shaders folder: locateDataFolder("shaders", "OPENSIM_SHADERS", "mesh.vert").
+std::filesystem::path locateShaders();
 
 // Where assets live; a missing file is reported with the command that regenerates it.
 class Assets {

@@ -53,6 +53,10 @@ fs::path locateDataFolder(const std::string& name, const char* envVar, const fs:
   return exe.parent_path().parent_path() / "share" / "opensim" / name;
 }
 
+fs::path locateShaders() {
+  return locateDataFolder("shaders", "OPENSIM_SHADERS", "mesh.vert");
+}
+
 Assets Assets::locate() {
   return Assets(locateDataFolder("assets", "OPENSIM_ASSETS", "meshes"));
 }

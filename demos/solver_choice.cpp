@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "analysis/files.h"
-#include "app/visual_measure.h"
 #include "demos/error_measures.h"
 #include "demos/frame_source.h"
 #include "demos/particle_demo.h"
+#include "demos/visual_measure.h"
 
 namespace opensim::demos {
 namespace {

@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include "app/visual_measure.h"
 #include "demos/demo.h"
+#include "demos/visual_measure.h"
 #include "sim/integrator.h"
 
 namespace opensim::demos {

@@ -1,7 +1,7 @@
 // The visual measure (issue 15): FLIP figures of synthetic frames against the bounds, the
 // frames it scores, demos.md's visual section, and the selection on a tiny case (the
 // charges for one second: two scored frames a trial).
-#include "app/visual_measure.h"
+#include "demos/visual_measure.h"
 
 #include <gtest/gtest.h>
 

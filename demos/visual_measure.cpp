@@ -1,9 +1,8 @@
-#include "app/visual_measure.h"
+#include "demos/visual_measure.h"
 
 #include <algorithm>
 #include <numeric>
 
-#include "app/render_job.h"
 #include "image/compare.h"
 #include "image/flip.h"
 #include "render/context.h"
