@@ -7,8 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <system_error>
 
+#include "base/output_file.h"
 #include "demos/cli_numbers.h"
 #include "render/image/compare_folders.h"
+#include "render/image/compare_goldens.h"
 #include "render/image/report.h"
 
 namespace opensim::demos {
@@ -182,12 +184,86 @@ int compareFolderPair(const CompareCommandArgs& args, std::ostream& out, std::os
   return fc.exitCode();
 }
 
+// --goldens: each demo's folder with its thresholds; the per-still lines as for folders, then
+// one line per demo; --diff and --report get a subfolder per demo.
+int compareGoldenFolders(const CompareCommandArgs& args, std::ostream& out, std::ostream& err) {
+  const GoldenComparison gc = compareGoldens(args.goldens, args.expected);
+  nlohmann::json demos = nlohmann::json::array();
+  for (const GoldenDemoResult& d : gc.demos) {
+    CompareCommandArgs demoArgs = args;
+    demoArgs.expected = (fs::path(args.goldens) / d.demo).string();
+    demoArgs.actual = (fs::path(args.expected) / d.demo).string();
+    if (!args.diffPath.empty()) demoArgs.diffPath = (fs::path(args.diffPath) / d.demo).string();
+    if (!args.reportDir.empty()) demoArgs.reportDir = (fs::path(args.reportDir) / d.demo).string();
+    std::string why = d.stills.summary();
+    if (!d.missingFolder.empty()) why = "no rendered stills at " + d.missingFolder;
+    if (!d.extraFolder.empty()) why = "no goldens for " + d.extraFolder;
+    for (const std::string& still : d.blank)
+      why += "; " + still + " is blank or uniform (never a pass)";
+    if (!args.json) {
+      for (FolderEntry e : d.stills.entries) {
+        e.name = d.demo + "/" + e.name;  // "rope/rope_00045.png"
+        printEntry(e, args.quiet, out, err);
+      }
+      if (!args.quiet || !d.passed())
+        out << (d.passed() ? "PASS " : "FAIL ") << d.demo << ": " << why << "\n";
+    }
+    if (!d.stills.entries.empty()) writeFolderOutputs(demoArgs, d.stills, out);
+    nlohmann::json stills = nlohmann::json::array();
+    for (const FolderEntry& e : d.stills.entries) {
+      nlohmann::json j{{"name", e.name}, {"status", statusName(e.status)}};
+      if (e.result) j["result"] = resultJson(*e.result);
+      if (!e.error.empty()) j["error"] = e.error;
+      stills.push_back(j);
+    }
+    demos.push_back(
+        {{"demo", d.demo}, {"passed", d.passed()}, {"summary", why}, {"stills", stills}});
+  }
+  if (!args.junitPath.empty()) base::writeFileAtomic(args.junitPath, junitXml(gc));
+  if (args.json) {
+    out << nlohmann::json{{"goldens", args.goldens},
+                          {"renders", args.expected},
+                          {"demos", demos},
+                          {"summary", gc.summary()},
+                          {"exit_code", gc.exitCode()}}
+               .dump(2)
+        << "\n";
+  } else {
+    out << gc.summary() << "\n";
+    if (!args.junitPath.empty() && !args.quiet) out << "JUnit XML: " << args.junitPath << "\n";
+  }
+  return gc.exitCode();
+}
+
 }  // namespace
 
 int runCompare(const CompareCommandArgs& args, std::ostream& out, std::ostream& err) {
   try {
     validate(args.options);
     std::error_code ec;
+    if (!args.goldens.empty()) {
+      if (args.expected.empty() || !args.actual.empty()) {
+        err << "opensim: compare: --goldens " << args.goldens
+            << " takes one folder, the renders (opensim render all --golden-stills --out DIR)\n";
+        return kError;
+      }
+      for (const std::string& p : {args.goldens, args.expected}) {
+        if (!fs::is_directory(p, ec)) {
+          err << "opensim: compare: " << p << ": not a folder\n";
+          return kError;
+        }
+      }
+      return compareGoldenFolders(args, out, err);
+    }
+    if (!args.junitPath.empty()) {
+      err << "opensim: compare: --junit needs --goldens\n";
+      return kError;
+    }
+    if (args.expected.empty() || args.actual.empty()) {
+      err << "opensim: compare: give EXPECTED and ACTUAL (two images or two folders), or "
+             "--goldens DIR RENDERS\n";
+      return kError;
+    }
     for (const std::string& p : {args.expected, args.actual}) {
       if (!fs::exists(p, ec)) {
         err << "opensim: compare: " << p << ": no such file or folder\n";
@@ -220,38 +296,55 @@ void addCompareCommand(CLI::App& app, std::function<void(int)> setExit) {
       "Compare two images, or two folders of images paired by name, in tiers: identical bytes; "
       "idiff's -fail/-failpercent/-hardfail rule; optionally a perceptual tier (SSIM or FLIP) "
       "for pixels over the threshold. Exit 0 if they match, 1 if they differ, 2 on error.");
-  cmd->add_option("EXPECTED", args->expected, "Expected image (or folder), e.g. the golden")
-      ->required();
-  cmd->add_option("ACTUAL", args->actual, "Actual image (or folder)")->required();
+  cmd->add_option("EXPECTED", args->expected,
+                  "Expected image (or folder), e.g. the golden; with --goldens, the renders");
+  cmd->add_option("ACTUAL", args->actual, "Actual image (or folder)");
+  CLI::Option* goldens =
+      cmd->add_option("--goldens", args->goldens,
+                      "Golden folder (tests/golden): compare the renders' folder (opensim render "
+                      "all --golden-stills --out DIR) demo by demo with its thresholds.txt");
+  cmd->add_option("--junit", args->junitPath, "With --goldens: write JUnit XML here");
+  std::vector<CLI::Option*> thresholdOptions;  // the thresholds file's, with --goldens
   auto& o = args->options;
-  cmd->add_option("--fail", o.fail, "A pixel fails when a channel differs by more (0-1)")
-      ->capture_default_str()
-      ->check(numberIn(0, HUGE_VAL));
-  cmd->add_option("--failpercent", o.failPercent, "Percentage of pixels allowed to fail")
-      ->capture_default_str()
-      ->check(numberIn(0, 100));
-  cmd->add_option("--hardfail", o.hardFail, "Fail if any channel differs by more than this")
-      ->check(numberIn(0, HUGE_VAL));
-  cmd->add_option("--allowfailures", o.allowFailures,
-                  "This many pixels may fail by any amount (overrides --hardfail)")
-      ->check(numberIn(0, 1e15, true));
-  cmd->add_option("--warn", o.warn, "Warning threshold (reported, never fails)")
-      ->capture_default_str()
-      ->check(numberIn(0, HUGE_VAL));
-  cmd->add_option("--warnpercent", o.warnPercent, "Percentage of pixels allowed over --warn")
-      ->check(numberIn(0, 100));
-  cmd->add_option("--hardwarn", o.hardWarn, "Warn if any channel differs by more than this")
-      ->check(numberIn(0, HUGE_VAL));
-  cmd->add_option("--metric", *metric, "Perceptual tier: pixel (none), ssim or flip")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"pixel", "ssim", "flip"}, CLI::ignore_case));
-  cmd->add_option("--threshold", o.perceptualThreshold,
-                  "Per-pixel FLIP error or DSSIM a failing pixel may still have (default: "
-                  "0.10 for flip, one just-noticeable colour step; 0.05 for ssim)")
-      ->check(numberIn(0, HUGE_VAL));
-  cmd->add_option("--ppd", o.flipPixelsPerDegree, "FLIP viewing condition, pixels per degree")
-      ->capture_default_str()
-      ->check(numberIn(0.01, std::floor(flipMaxPixelsPerDegree())));
+  thresholdOptions.push_back(
+      cmd->add_option("--fail", o.fail, "A pixel fails when a channel differs by more (0-1)")
+          ->capture_default_str()
+          ->check(numberIn(0, HUGE_VAL)));
+  thresholdOptions.push_back(
+      cmd->add_option("--failpercent", o.failPercent, "Percentage of pixels allowed to fail")
+          ->capture_default_str()
+          ->check(numberIn(0, 100)));
+  thresholdOptions.push_back(
+      cmd->add_option("--hardfail", o.hardFail, "Fail if any channel differs by more than this")
+          ->check(numberIn(0, HUGE_VAL)));
+  thresholdOptions.push_back(
+      cmd->add_option("--allowfailures", o.allowFailures,
+                      "This many pixels may fail by any amount (overrides --hardfail)")
+          ->check(numberIn(0, 1e15, true)));
+  thresholdOptions.push_back(
+      cmd->add_option("--warn", o.warn, "Warning threshold (reported, never fails)")
+          ->capture_default_str()
+          ->check(numberIn(0, HUGE_VAL)));
+  thresholdOptions.push_back(
+      cmd->add_option("--warnpercent", o.warnPercent, "Percentage of pixels allowed over --warn")
+          ->check(numberIn(0, 100)));
+  thresholdOptions.push_back(
+      cmd->add_option("--hardwarn", o.hardWarn, "Warn if any channel differs by more than this")
+          ->check(numberIn(0, HUGE_VAL)));
+  thresholdOptions.push_back(
+      cmd->add_option("--metric", *metric, "Perceptual tier: pixel (none), ssim or flip")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"pixel", "ssim", "flip"}, CLI::ignore_case)));
+  thresholdOptions.push_back(
+      cmd->add_option("--threshold", o.perceptualThreshold,
+                      "Per-pixel FLIP error or DSSIM a failing pixel may still have (default: "
+                      "0.10 for flip, one just-noticeable colour step; 0.05 for ssim)")
+          ->check(numberIn(0, HUGE_VAL)));
+  thresholdOptions.push_back(
+      cmd->add_option("--ppd", o.flipPixelsPerDegree, "FLIP viewing condition, pixels per degree")
+          ->capture_default_str()
+          ->check(numberIn(0.01, std::floor(flipMaxPixelsPerDegree()))));
+  for (CLI::Option* option : thresholdOptions) goldens->excludes(option);
   cmd->add_option("--diff", args->diffPath,
                   "Write the amplified difference image here (a folder for folders)");
   cmd->add_option("--report", args->reportDir, "Write a self-contained HTML report into DIR");

@@ -2,6 +2,8 @@
 // command, for two image files or two folders of them (paired by relative path).
 // Exit 0 when they match, 1 when they differ, 2 on error (missing file, not an image,
 // different sizes, bad option), each error said on stderr naming the file.
+// `opensim compare --goldens tests/golden RENDERS`: every demo's stills with the golden
+// suite's thresholds (render/image/compare_goldens.h); --junit FILE writes JUnit XML.
 #pragma once
 
 #include <functional>
@@ -18,6 +20,8 @@ namespace opensim::demos {
 
 struct CompareCommandArgs {
   std::string expected, actual;   // two image files, or two folders
+  std::string goldens;            // a golden folder (then `expected` is the renders' folder)
+  std::string junitPath;          // with goldens: JUnit XML here
   image::CompareOptions options;  // thresholds and metric (idiff's defaults)
   std::string diffPath;           // a PNG (files) or a folder (folders); empty: none
   std::string reportDir;          // folder for the HTML report; empty: none

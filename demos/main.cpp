@@ -13,6 +13,7 @@
 #include "demos/compare_command.h"
 #include "demos/demo.h"
 #include "demos/gallery.h"
+#include "demos/golden_stills.h"
 #include "demos/plots.h"
 #include "demos/progress.h"
 #include "demos/render_job.h"
@@ -191,11 +192,8 @@ void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOpti
   }
 }
 
-int runRender(const std::vector<std::string>& names, od::RenderOptions options,
-              const std::string& show, const std::string& stills,
-              const std::vector<std::string>& tolerance) {
-  if (!show.empty()) options.overlays = od::Overlays::parse(show);
-  if (!stills.empty()) options.stillTimes = parseTimes(stills);
+// The demos named on the command line ("all": every one); an unknown name throws.
+std::vector<const od::DemoInfo*> selectDemos(const std::vector<std::string>& names) {
   std::vector<const od::DemoInfo*> demos;
   for (const auto& name : names) {
     if (name == "all") {
@@ -204,6 +202,31 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
       demos.push_back(&od::findDemo(name));
     }
   }
+  return demos;
+}
+
+// `render --golden-stills`: the golden suite's stills, at its size and defaults only.
+int runGoldenStills(const CLI::App& render, const std::vector<std::string>& names,
+                    od::GoldenStillsOptions options) {
+  for (const char* name :
+       {"--width", "--height", "--fps", "--samples", "--seconds", "--set", "--show", "--stills",
+        "--every-frame", "--export", "--plot", "--tolerance"})
+    if (render.count(name))
+      throw od::ParamError(std::string("--golden-stills renders the golden suite's stills (") +
+                           std::to_string(od::kGoldenWidth) + "x" +
+                           std::to_string(od::kGoldenHeight) +
+                           ", default parameters, tests/golden/thresholds.txt): drop " + name);
+  if (options.goldens.empty()) options.goldens = od::locateGoldens();
+  od::writeGoldenStills(selectDemos(names), options);
+  return 0;
+}
+
+int runRender(const std::vector<std::string>& names, od::RenderOptions options,
+              const std::string& show, const std::string& stills,
+              const std::vector<std::string>& tolerance) {
+  if (!show.empty()) options.overlays = od::Overlays::parse(show);
+  if (!stills.empty()) options.stillTimes = parseTimes(stills);
+  const auto demos = selectDemos(names);
   od::checkSettings(demos, options.settings);  // bad input fails before anything is written
   if (options.video && (options.width % 2 || options.height % 2)) {
     throw od::ParamError("--width " + std::to_string(options.width) + " --height " +
@@ -339,7 +362,23 @@ int main(int argc, char** argv) {
                    "X for every demo, or NAME=X for one (repeatable)")
       ->allow_extra_args(false)
       ->take_all();
+  bool goldenStills = false;
+  od::GoldenStillsOptions golden;
+  render->add_flag("--golden-stills", goldenStills,
+                   "Write only the stills the golden suite compares, into OUT/DEMO/ (for "
+                   "opensim compare --goldens tests/golden OUT)");
+  render->add_option("--goldens", golden.goldens,
+                     "With --golden-stills: the folder of thresholds.txt (default: tests/golden)");
   render->callback([&] {
+    if (goldenStills) {
+      golden.out = options.out;
+      golden.shaders = options.shaders;
+      golden.gl = opensim::render::parseGlBackend(gl);
+      exitCode = runGoldenStills(*render, names, golden);
+      return;
+    }
+    if (render->count("--goldens"))
+      throw od::ParamError("--goldens " + golden.goldens.string() + " needs --golden-stills");
     if (seconds > 0) options.seconds = seconds;
     options.gl = opensim::render::parseGlBackend(gl);
     options.video = !noVideo;

@@ -6,8 +6,10 @@ add_library(opensim_image
   image/compare_alternates.cpp
   image/compare_filter.cpp
   image/compare_folders.cpp
+  image/compare_goldens.cpp
   image/compare_visual.cpp
   image/flip.cpp
+  image/golden_thresholds.cpp
   image/report.cpp
   image/ssim.cpp
 )

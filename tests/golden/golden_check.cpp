@@ -1,9 +1,9 @@
 #include "tests/golden/golden_check.h"
 
 #include <algorithm>
-#include <fstream>
 #include <regex>
 
+#include "base/output_file.h"
 #include "render/image/report.h"
 #include "tests/golden/golden_env.h"
 
@@ -116,12 +116,7 @@ fs::path writeFailureReport(const std::string& demo, const std::vector<StillChec
   image::ReportOptions report;
   report.title = "Golden test of " + demo;
   image::writeReport(dir, items, report);
-  const fs::path text = dir / "figures.txt", tmp = dir / "figures.txt.tmp";
-  {
-    std::ofstream file(tmp);
-    file << figures;
-  }
-  fs::rename(tmp, text);
+  base::writeFileAtomic(dir / "figures.txt", figures);
   return dir;
 }
 

@@ -6,15 +6,16 @@
 #include <string>
 
 #include "demos/demo.h"
+#include "demos/golden_stills.h"
 #include "render/context.h"
 #include "render/renderer.h"
 #include "tests/golden/golden_config.h"
 
 namespace opensim::golden {
 
-// The size, rate and MSAA of every golden: small enough to keep the run fast, the same fps
-// and samples as `opensim render` so a golden equals the program's still at this size.
-inline constexpr int kWidth = 320, kHeight = 180, kFps = 30, kSamples = 4;
+// The size, rate and MSAA of every golden (demos/golden_stills.h).
+inline constexpr int kWidth = demos::kGoldenWidth, kHeight = demos::kGoldenHeight,
+                     kFps = demos::kGoldenFps, kSamples = demos::kGoldenSamples;
 
 // Update mode: --update on the command line (see golden_main.cpp) or OPENSIM_UPDATE_GOLDENS=1.
 bool updateMode();

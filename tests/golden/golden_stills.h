@@ -1,34 +1,26 @@
-// Which stills a demo's golden test renders, and rendering them in one run of the demo.
+// Which stills a demo's golden test renders (demos/golden_stills.h, shared with
+// `opensim render --golden-stills`), rendered on the tests' shared stage.
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "demos/demo.h"
-#include "render/image/image.h"
+#include "demos/golden_stills.h"
 #include "tests/golden/golden_config.h"
 
 namespace opensim::golden {
 
-struct StillSpec {
-  int frame = 0;
-  std::string overlays;  // as for --show
-  std::string file;      // golden file name, e.g. "charges_00045.png" or "charges_00045_all.png"
-};
+using StillSpec = demos::GoldenStill;
+using demos::RenderedStill;
 
-// The demo's still times (or the settings' times) as frames at kFps, without repeats, with
-// the settings' overlays; plus the middle one again with extraShow overlays (unless "none" or
-// the same overlays), named <demo>_<frame>_<overlays, '+' for ','>.png. Sorted by frame.
-std::vector<StillSpec> planStills(const demos::DemoInfo& info, const GoldenSettings& settings);
-
-// The middle still of the plan with the demo's own overlays (the sensitivity test's frame).
-StillSpec middleStill(const demos::DemoInfo& info, const GoldenSettings& settings);
-
-struct RenderedStill {
-  StillSpec spec;
-  image::Image image;
-};
+inline std::vector<StillSpec> planStills(const demos::DemoInfo& info,
+                                         const GoldenSettings& settings) {
+  return demos::planGoldenStills(info, settings);
+}
+inline StillSpec middleStill(const demos::DemoInfo& info, const GoldenSettings& settings) {
+  return demos::middleGoldenStill(info, settings);
+}
 
 // One run of the demo with its default parameters, drawing each planned still on the shared
 // stage (golden_env.h).
