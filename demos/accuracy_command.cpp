@@ -4,13 +4,73 @@
 #include <exception>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "analysis/files.h"
 #include "analysis/report.h"
 #include "demos/demo.h"
 #include "demos/solver_choice.h"
+#include "sim/integrator.h"
 
 namespace opensim::demos {
+
+namespace {
+
+std::string methodName(sim::Integrator method) {
+  return std::string(sim::name(method));
+}
+
+// `bench accuracy --json`: what the command prints (orders), the stability limits, and where
+// the full report went. Non-finite figures are null.
+nlohmann::json reportJson(const analysis::Report& report, const std::filesystem::path& page) {
+  nlohmann::json orders = nlohmann::json::array(), stability = nlohmann::json::array();
+  for (const auto& o : report.orders) {
+    nlohmann::json j{{"case", o.caseName}, {"label", o.label}, {"theory", o.theory}};
+    j["observed"] = o.observed ? nlohmann::json(o.observed->order) : nlohmann::json();
+    if (o.observed) j["points"] = o.observed->points;
+    orders.push_back(j);
+  }
+  for (const auto& s : report.stability)
+    stability.push_back({{"method", methodName(s.method)},
+                         {"zeta", s.zeta},
+                         {"theory", s.theory},
+                         {"measured", s.measured}});
+  return {{"quick", report.quick},  {"seconds", report.seconds}, {"orders", orders},
+          {"stability", stability}, {"report", page.string()},   {"exit_code", 0}};
+}
+
+nlohmann::json trialJson(const SolverTrial& t) {
+  nlohmann::json j{{"integrator", methodName(t.method)},
+                   {"substeps", t.substeps},
+                   {"dt", t.dt},
+                   {"error", t.error},  // infinity (never run) becomes null
+                   {"cost", t.cost},
+                   {"seconds", t.seconds},
+                   {"stable", t.stable}};
+  if (!t.note.empty()) j["note"] = t.note;
+  return j;
+}
+
+// `bench demos --json`: each demo's sweep and pick, and where demos.md went.
+nlohmann::json choicesJson(const std::vector<SolverChoice>& choices,
+                           const std::filesystem::path& page) {
+  nlohmann::json demos = nlohmann::json::array();
+  for (const SolverChoice& c : choices) {
+    nlohmann::json trials = nlohmann::json::array();
+    for (const SolverTrial& t : c.trials) trials.push_back(trialJson(t));
+    demos.push_back({{"demo", c.demo},
+                     {"measure", c.measure},
+                     {"tolerance", c.request.tolerance},
+                     {"fps", c.request.fps},
+                     {"seconds", c.request.seconds},
+                     {"reference_seconds", c.referenceSeconds},
+                     {"chosen", c.pick() ? trialJson(*c.pick()) : nlohmann::json()},
+                     {"trials", trials}});
+  }
+  return {{"demos", demos}, {"report", page.string()}, {"exit_code", 0}};
+}
+
+}  // namespace
 
 std::filesystem::path defaultAccuracyFolder() {
   return locateDataFolder("docs", nullptr, "accuracy") / "accuracy";  // the source tree's
@@ -27,11 +87,15 @@ int runAccuracyBench(const AccuracyCommandArgs& args, std::ostream& out, std::os
              "scripts/install-deps.sh) and run again\n";
       return 2;
     }
-    const analysis::Report report = analysis::runReport(args.quick, &out);
-    out << "\nObserved orders (minus the log-log slope of error against work):\n"
-        << analysis::ordersText(report);
+    const analysis::Report report = analysis::runReport(args.quick, args.json ? nullptr : &out);
     analysis::writeReport(report, folder,
                           std::string("opensim bench accuracy") + (args.quick ? " --quick" : ""));
+    if (args.json) {
+      out << reportJson(report, folder / "README.md").dump(2) << "\n";
+      return 0;
+    }
+    out << "\nObserved orders (minus the log-log slope of error against work):\n"
+        << analysis::ordersText(report);
     out << "report: " << (folder / "README.md").string() << "\n";
     return 0;
   } catch (const std::exception& e) {
@@ -55,12 +119,15 @@ int runDemoSolverBench(const DemoSolverArgs& args, std::ostream& out, std::ostre
     for (const DemoInfo* d : demos) {
       choices.push_back(
           chooseSolver(*d, assets, {d->accuracy.tolerance, 30, d->defaultSeconds, {}}));
-      out << choiceText(choices.back()) << std::flush;
+      if (!args.json) out << choiceText(choices.back()) << std::flush;
     }
     const std::string command = "opensim bench demos";
     analysis::writeFileAtomic(folder / "demos.md", choicesMarkdown(choices, command));
     analysis::writeFileAtomic(folder / "demos.csv", choicesCsv(choices));
-    out << "report: " << (folder / "demos.md").string() << "\n";
+    if (args.json)
+      out << choicesJson(choices, folder / "demos.md").dump(2) << "\n";
+    else
+      out << "report: " << (folder / "demos.md").string() << "\n";
     return 0;
   } catch (const std::exception& e) {
     err << "opensim bench demos: " << e.what() << "\n";
@@ -85,6 +152,7 @@ void addBenchCommand(CLI::App& app, std::function<void(int)> setExit) {
   accuracy->add_option("--out", args->out,
                        "Output folder (default: the source tree's docs/accuracy)");
   accuracy->add_flag("--quick", args->quick, "Fewer steps and shorter runs (a smoke run)");
+  accuracy->add_flag("--json", args->json, "Print the orders and stability limits as JSON");
   accuracy->callback([args, setExit] { setExit(runAccuracyBench(*args, std::cout, std::cerr)); });
 
   auto demoArgs = std::make_shared<DemoSolverArgs>();
@@ -95,6 +163,7 @@ void addBenchCommand(CLI::App& app, std::function<void(int)> setExit) {
   demos->add_option("names", demoArgs->names, "Demos (default: all)");
   demos->add_option("--out", demoArgs->out,
                     "Output folder (default: the source tree's docs/accuracy)");
+  demos->add_flag("--json", demoArgs->json, "Print each demo's trials and pick as JSON");
   demos->callback(
       [demoArgs, setExit] { setExit(runDemoSolverBench(*demoArgs, std::cout, std::cerr)); });
 }

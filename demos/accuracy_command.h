@@ -20,6 +20,7 @@ namespace opensim::demos {
 struct AccuracyCommandArgs {
   std::filesystem::path out;  // empty: defaultAccuracyFolder()
   bool quick = false;         // 4 halvings, shorter runs: a smoke run, not the report
+  bool json = false;          // print the orders and stability limits as one JSON object
 };
 
 // <source tree>/docs/accuracy, or docs/accuracy under the working folder when the build does
@@ -32,6 +33,7 @@ int runAccuracyBench(const AccuracyCommandArgs& args, std::ostream& out, std::os
 struct DemoSolverArgs {
   std::filesystem::path out;       // empty: defaultAccuracyFolder()
   std::vector<std::string> names;  // empty: every demo
+  bool json = false;               // print the choices as one JSON object, not the tables
 };
 // `opensim bench demos`: chooses every demo's solver (demos/solver_choice.h) at its own
 // tolerance and default length, prints the tables and writes demos.md and demos.csv.

@@ -1,10 +1,12 @@
 # End-to-end tests of the opensim program, run as a child process like a user would.
 pkg_check_modules(PROGRAM_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+find_package(nlohmann_json REQUIRED)
 add_executable(opensim_program_tests
+  bench_json_test.cpp
   golden_command_test.cpp
   program_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/render/video_decode.cpp)
-target_link_libraries(opensim_program_tests PRIVATE opensim::demos PkgConfig::PROGRAM_TEST_FFMPEG
+target_link_libraries(opensim_program_tests PRIVATE opensim::demos PkgConfig::PROGRAM_TEST_FFMPEG nlohmann_json::nlohmann_json
                       GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_program_tests PRIVATE OPENSIM_PROGRAM="$<TARGET_FILE:opensim>"
   OPENSIM_GOLDEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
