@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "base/output_file.h"
 #include "render/image/image.h"
 #include "tools/make_assets/mesh_files.h"
 #include "tools/make_assets/meshes.h"
@@ -34,7 +35,7 @@ std::function<void(const std::filesystem::path&)> ase(std::function<TriMesh()> m
                                                       std::string texture) {
   return [make = std::move(make), texture = std::move(texture)](const std::filesystem::path& p) {
     const TriMesh mesh = make();
-    writeTextAtomic(p, toAse(mesh, {mesh.name, texture}, kComment));
+    base::writeFileAtomic(p, toAse(mesh, {mesh.name, texture}, kComment));
   };
 }
 
@@ -51,7 +52,8 @@ const std::vector<Producer>& producers() {
            "../textures/water.png")},
       {{"meshes/water_grid.obj", "the water grid as OBJ"},
        [](const std::filesystem::path& p) {
-         writeTextAtomic(p, toObj(makeGrid("water_grid", kGridSide, kWaterSpacing), kComment));
+         base::writeFileAtomic(p,
+                               toObj(makeGrid("water_grid", kGridSide, kWaterSpacing), kComment));
        }},
       {{"meshes/cloth_grid.ase", "16x16 grid, 100 x 100 units, y = 0 (thesis planoRopa.ase)"},
        ase([] { return makeGrid("cloth_grid", kGridSide, kClothSpacing); },

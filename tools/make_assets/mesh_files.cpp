@@ -1,9 +1,6 @@
 #include "tools/make_assets/mesh_files.h"
 
-#include <unistd.h>
-
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -130,29 +127,6 @@ std::string toObj(const TriMesh& mesh, const std::string& comment) {
     s += "\n";
   }
   return s;
-}
-
-void writeTextAtomic(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp =
-      path.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error(path.string() + ": cannot write (is the folder writable?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error(path.string() +
-                             ": cannot move the finished file into place: " + ec.message());
-  }
 }
 
 }  // namespace opensim::assets

@@ -25,8 +25,4 @@ std::string toAse(const TriMesh& mesh, const MeshMaterial& material, const std::
 // OBJ text: v, vt and f v/vt lines, 1-based, the same vertex order as the TriMesh.
 std::string toObj(const TriMesh& mesh, const std::string& comment);
 
-// Writes under a temporary name in the same folder, then renames into place. Throws
-// std::runtime_error naming the file when it cannot.
-void writeTextAtomic(const std::filesystem::path& path, const std::string& text);
-
 }  // namespace opensim::assets
