@@ -22,7 +22,7 @@ opensim_add_fuzzer(fuzz_mesh mesh_fuzz.cpp)
 target_link_libraries(fuzz_mesh PRIVATE opensim::io opensim::sim)
 
 # toml++ header-only, so its parser is instrumented (same version as the shared library).
-opensim_add_fuzzer(fuzz_toml_scene toml_scene_fuzz.cpp)
+opensim_add_fuzzer(fuzz_toml_scene toml_scene_fuzz.cpp ${PROJECT_SOURCE_DIR}/scene/toml_text.cpp)
 target_compile_definitions(fuzz_toml_scene PRIVATE TOML_HEADER_ONLY=1)
 
 opensim_add_fuzzer(fuzz_expression expression_fuzz.cpp)

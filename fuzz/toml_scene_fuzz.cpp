@@ -1,7 +1,7 @@
-// The scene format's first stage: TOML text through toml++ (the parser the scene/ layer is
-// built on), then every value read the way a scene loader reads it. Allowed outcomes: a
-// table, or toml::parse_error with a source position inside the input.
-// To fuzz the project's loader once scene/ is on main, replace loadScene() below with it.
+// The scene format's first stage as scene/scene.cpp runs it: the text check that guards
+// toml++ (scene/toml_text.h), then TOML through toml++, then every value read the way a
+// scene loader reads it, written back and read again. Allowed outcomes: a problem with a
+// line and column inside the input, a table, or toml::parse_error with a source position.
 
 // toml++'s asserts off, as in the shipped shared library (built with NDEBUG): in 3.3.0 one
 // (parser.inl:3037) fires before the check that raises parse_error, for a control character
@@ -16,6 +16,7 @@
 #include <string_view>
 
 #include "fuzz/fuzz_input.h"
+#include "scene/toml_text.h"
 
 namespace {
 
@@ -36,10 +37,15 @@ void readEverything(const toml::node& node) {
 }
 
 void loadScene(std::string_view text) {
+  if (const auto problem = opensim::scene::findTomlTextProblem(text)) {
+    if (problem->line < 1 || problem->column < 1 || problem->message.empty()) std::abort();
+    return;  // the scene layer's error, naming the line and column
+  }
   const toml::table table = toml::parse(text, std::string_view{"scene.toml"});
   readEverything(table);
   std::ostringstream out;
   out << table;  // writing it back, as a scene dump would
+  if (opensim::scene::findTomlTextProblem(out.str())) return;
   const toml::table again = toml::parse(out.str(), std::string_view{"scene.toml (written back)"});
   (void)again;
 }

@@ -2,6 +2,7 @@
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 
 add_library(opensim_io
+  ase_structure.cpp
   mesh_io.cpp
   vertex_order.cpp
 )

@@ -7,9 +7,11 @@
 #include <array>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <fstream>
 #include <map>
 #include <string>
 
+#include "io/ase_structure.h"
 #include "io/vertex_order.h"
 
 namespace opensim::io {
@@ -94,13 +96,17 @@ sim::Mesh loadMesh(const std::filesystem::path& path, const MeshLoadOptions& opt
   if (std::filesystem::is_directory(path, ec))
     throw MeshLoadError("mesh file " + quoted(path) + " is a directory, not a file");
 
+  const std::string ext = lowerExtension(path);
+  if (ext == ".ase") {  // assimp's ASE importer trusts counts and indices (ase_structure.h)
+    std::ifstream in(path);
+    detail::checkAseStructure(in, path);
+  }
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw MeshLoadError("cannot read mesh file " + quoted(path) +
                         ": assimp says: " + importer.GetErrorString());
   }
-  const std::string ext = lowerExtension(path);
   sim::Mesh mesh;
   Welder welder(mesh);
   // Assimp's ASE root node turns 3ds Max's Z-up into Y-up. The thesis used the file's

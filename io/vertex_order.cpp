@@ -10,15 +10,16 @@
 #include "io/mesh_io.h"
 
 namespace opensim::io::detail {
-namespace {
 
-[[noreturn]] void fail(const std::filesystem::path& path, long line, const std::string& what) {
+void failAt(const std::filesystem::path& path, long line, const std::string& what) {
   throw MeshLoadError("mesh file '" + path.string() + "' line " + std::to_string(line) + ": " +
                       what);
 }
 
+namespace {
+
 void requireFinite(const std::filesystem::path& path, long line, const Eigen::Vector3d& p) {
-  if (!p.allFinite()) fail(path, line, "vertex coordinates must be finite numbers");
+  if (!p.allFinite()) failAt(path, line, "vertex coordinates must be finite numbers");
 }
 
 // Each object's *MESH_NUMVERTEX bounds its *MESH_VERTEX indices, and kMaxMeshVertices bounds
@@ -42,20 +43,20 @@ std::vector<Eigen::Vector3d> aseVertices(std::istream& in, const std::filesystem
       long n = -1;
       if (!(words >> n) || n < 0 || n > kMaxMeshVertices ||
           static_cast<long>(all.size()) + n > kMaxMeshVertices)
-        fail(path, lineNumber,
-             "*MESH_NUMVERTEX must be a count from 0 to " + std::to_string(kMaxMeshVertices) +
-                 " in all");
+        failAt(path, lineNumber,
+               "*MESH_NUMVERTEX must be a count from 0 to " + std::to_string(kMaxMeshVertices) +
+                   " in all");
       declared = n;
     } else if (token == "*MESH_VERTEX") {  // "*MESH_VERTEX i x y z", i within its object
       long index = -1;
       double x = 0, y = 0, z = 0;
       if (!(words >> index >> x >> y >> z) || index < 0)
-        fail(path, lineNumber,
-             "expected '*MESH_VERTEX index x y z' with an index >= 0 and "
-             "finite numbers");
+        failAt(path, lineNumber,
+               "expected '*MESH_VERTEX index x y z' with an index >= 0 and "
+               "finite numbers");
       const long bound = declared >= 0 ? declared : kMaxMeshVertices;
       if (index >= bound)
-        fail(
+        failAt(
             path, lineNumber,
             "*MESH_VERTEX index " + std::to_string(index) +
                 (declared >= 0 ? " is past the object's *MESH_NUMVERTEX " + std::to_string(declared)
@@ -81,7 +82,7 @@ std::vector<Eigen::Vector3d> objVertices(std::istream& in, const std::filesystem
     if ((words >> token) && token == "v" && (words >> x >> y >> z)) {
       requireFinite(path, lineNumber, Eigen::Vector3d(x, y, z));
       if (static_cast<long>(all.size()) >= kMaxMeshVertices)
-        fail(path, lineNumber, "more than " + std::to_string(kMaxMeshVertices) + " vertices");
+        failAt(path, lineNumber, "more than " + std::to_string(kMaxMeshVertices) + " vertices");
       all.emplace_back(x, y, z);
     }
   }

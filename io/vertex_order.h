@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "sim/mesh.h"
@@ -12,6 +13,9 @@ namespace opensim::io::detail {
 // The most vertices a mesh file may list (a 4096 x 4096 grid), so a bad count or index is an
 // error, not an allocation of gigabytes.
 inline constexpr long kMaxMeshVertices = 1L << 24;
+
+// Throws MeshLoadError "mesh file 'PATH' line LINE: WHAT".
+[[noreturn]] void failAt(const std::filesystem::path& path, long line, const std::string& what);
 
 // The positions of the file's own vertex list, in file order: ASE *MESH_VERTEX lines
 // (objects concatenated in file order) or OBJ "v" lines. Empty for other formats. Throws

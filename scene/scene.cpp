@@ -1,8 +1,10 @@
 #include "scene/scene.h"
 
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 
+#include "scene/toml_text.h"
 #include "sim/integrator.h"
 
 namespace opensim::scene {
@@ -50,9 +52,16 @@ void checkOverrides(const toml::table& base, const toml::table& over, const std:
 toml::table parseFile(const fs::path& file, std::vector<std::string>& files, int depth) {
   if (depth > 8)
     throw errorAt({file.string(), 1, 1}, "include", "includes nest deeper than 8 (a cycle?)");
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (!in) throw errorAt({file.string(), 1, 1}, "", "cannot read the file");
+  const std::string text = bytes.str();
+  if (const auto problem = findTomlTextProblem(text))  // before toml++ (toml_text.h)
+    throw errorAt({file.string(), problem->line, problem->column}, "", problem->message);
   toml::table tree;
   try {
-    tree = toml::parse_file(file.string());
+    tree = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     const auto& s = e.source();
     throw errorAt({file.string(), int(s.begin.line), int(s.begin.column)}, "",
@@ -187,11 +196,16 @@ void SceneSource::set(const std::vector<std::string>& assignments) {
         key = "solver." + key;
     }
     toml::table parsed;
-    try {
-      parsed = toml::parse("v = " + text);
-    } catch (const toml::parse_error&) {
-      parsed.insert("v", text);  // a bare word: a string (rk4, a file name)
+    const std::string assignment = "v = " + text;
+    bool isToml = !findTomlTextProblem(assignment);  // toml_text.h: before toml++
+    if (isToml) {
+      try {
+        parsed = toml::parse(assignment);
+      } catch (const toml::parse_error&) {
+        isToml = false;
+      }
     }
+    if (!isToml) parsed.insert("v", text);  // a bare word: a string (rk4, a file name)
     toml::table* at = &tree_;
     std::stringstream parts(key);
     std::string part, last;

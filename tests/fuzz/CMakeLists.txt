@@ -19,7 +19,8 @@ foreach(entry IN LISTS replay_targets)
   list(APPEND replay_sources ${path})
 endforeach()
 
-add_executable(opensim_fuzz_replay_tests ${replay_sources})
+# The toml_scene target checks its text as the scene layer does (scene/toml_text.h).
+add_executable(opensim_fuzz_replay_tests ${replay_sources} ${PROJECT_SOURCE_DIR}/scene/toml_text.cpp)
 target_link_libraries(opensim_fuzz_replay_tests PRIVATE opensim_compare_command opensim::io
                       opensim::sim PkgConfig::REPLAY_MUPARSER GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_fuzz_replay_tests PRIVATE

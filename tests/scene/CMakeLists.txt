@@ -1,7 +1,7 @@
 # The scene format: the reader's errors, the kinds, include/overrides/--set, the schema and
 # its doc, the scene files in scenes/, and the scene commands run as a user would.
 find_package(nlohmann_json REQUIRED)
-add_executable(opensim_scene_tests reader_test.cpp scene_files_test.cpp commands_test.cpp thesis_listing_test.cpp)
+add_executable(opensim_scene_tests scene_files_test.cpp commands_test.cpp thesis_listing_test.cpp)
 target_link_libraries(opensim_scene_tests PRIVATE opensim::demos opensim::scenes nlohmann_json::nlohmann_json
                       GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_scene_tests PRIVATE
@@ -9,3 +9,12 @@ target_compile_definitions(opensim_scene_tests PRIVATE
   OPENSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(opensim_scene_tests opensim)
 gtest_discover_tests(opensim_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The reader and the text check need the scene layer only (no GL, no demos), so they also run
+# in the ASan/UBSan pass (label sanitized): the layer that reads untrusted scene files.
+add_executable(opensim_scene_reader_tests reader_test.cpp toml_text_test.cpp)
+target_link_libraries(opensim_scene_reader_tests PRIVATE opensim::scenes GTest::gtest_main
+                      opensim_warnings)
+target_compile_definitions(opensim_scene_reader_tests PRIVATE
+  OPENSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(opensim_scene_reader_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sanitized)

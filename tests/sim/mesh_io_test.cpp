@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numeric>
 #include <random>
 #include <set>
@@ -158,6 +159,47 @@ TEST_F(MeshIo, ErrorsNameTheFileAndTheReason) {
                 "' is not a triangle mesh: assimp read 1 mesh(es) but no face with three "
                 "distinct vertices");
   EXPECT_NE(message(dir).find("is a directory"), std::string::npos);
+}
+
+// assimp's ASE importer trusts the file: a *MESH_NUMFACES above the faces listed crashed it
+// (SEGV, found by fuzz_mesh). The project's own reader checks counts, indices and braces
+// first (io/ase_structure.h), naming the line.
+TEST_F(MeshIo, AseCountsIndicesAndBracesAreCheckedBeforeAssimp) {
+  std::ifstream in(kData / "quad.ase");
+  const std::string quad((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto changed = [&](const std::string& from, const std::string& to) {
+    std::string text = quad;
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  struct Case {
+    std::string name, text, message;
+  };
+  const std::vector<Case> cases = {
+      {"more_faces_declared", changed("*MESH_NUMFACES 2", "*MESH_NUMFACES 3"),
+       "*MESH_NUMFACES 3 but the list holds 2 entries"},
+      {"corner_past_vertices", changed("A:    3", "A:    9"),
+       "'9' is not an index below *MESH_NUMVERTEX 4"},
+      {"vertex_twice", changed("*MESH_VERTEX    1", "*MESH_VERTEX    0"),
+       "*MESH_VERTEX 0 is listed twice"},
+      {"tface_past_tverts", changed("*MESH_TFACE    0\t3", "*MESH_TFACE    0\t7"),
+       "is not an index below *MESH_NUMTVERTEX 4"},
+      {"vertex_outside_its_list", changed("*MESH_VERTEX_LIST {", "*MESH_VERTEX 0 0 0 0\n{"),
+       "*MESH_VERTEX outside *MESH_VERTEX_LIST"},
+      {"missing_brace", quad.substr(0, quad.rfind('}')), "a '}' is missing"},
+  };
+  for (const Case& c : cases) {
+    const fs::path file = write(c.name + ".ase", c.text);
+    try {
+      loadMesh(file);
+      ADD_FAILURE() << c.name << ": loaded";
+    } catch (const MeshLoadError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("mesh file '" + file.string() + "' line "), std::string::npos) << what;
+      EXPECT_NE(what.find(c.message), std::string::npos) << c.name << ": " << what;
+    }
+  }
 }
 
 }  // namespace
