@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "app/progress.h"
+#include "app/render_job.h"
+#include "app/run_record.h"
 #include "demos/frame_source.h"
-#include "demos/progress.h"
-#include "demos/render_job.h"
-#include "demos/run_record.h"
 #include "render/interrupt.h"
 #include "render/renderer.h"
 

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "demos/demo.h"
+#include "image/golden_thresholds.h"
+#include "image/image.h"
 #include "render/context.h"
-#include "render/image/golden_thresholds.h"
-#include "render/image/image.h"
 
 namespace opensim::demos {
 

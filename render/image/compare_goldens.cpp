@@ -1,10 +1,10 @@
-#include "render/image/compare_goldens.h"
+#include "image/compare_goldens.h"
 
 #include <algorithm>
 #include <set>
 #include <system_error>
 
-#include "render/image/report.h"
+#include "image/report.h"
 
 namespace opensim::image {
 namespace fs = std::filesystem;

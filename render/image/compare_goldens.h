@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "render/image/compare_folders.h"
-#include "render/image/golden_thresholds.h"
+#include "image/compare_folders.h"
+#include "image/golden_thresholds.h"
 
 namespace opensim::image {
 

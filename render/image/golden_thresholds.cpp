@@ -1,4 +1,4 @@
-#include "render/image/golden_thresholds.h"
+#include "image/golden_thresholds.h"
 
 #include <cerrno>
 #include <cmath>

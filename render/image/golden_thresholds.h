@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "render/image/compare.h"
+#include "image/compare.h"
 
 namespace opensim::image {
 

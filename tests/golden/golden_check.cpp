@@ -4,7 +4,7 @@
 #include <regex>
 
 #include "base/output_file.h"
-#include "render/image/report.h"
+#include "image/report.h"
 #include "tests/golden/golden_env.h"
 
 namespace opensim::golden {

@@ -1,5 +1,5 @@
 // The golden tests' data files: per-demo thresholds and still choices (thresholds.txt, read by
-// render/image/golden_thresholds.h) and the committed simulation state hashes
+// image/golden_thresholds.h) and the committed simulation state hashes
 // (state_hashes.txt). Both are plain text, one line per demo, '#' comments; errors name the
 // file, the line and what was expected.
 #pragma once
@@ -9,7 +9,7 @@
 #include <map>
 #include <string>
 
-#include "render/image/golden_thresholds.h"
+#include "image/golden_thresholds.h"
 
 namespace opensim::golden {
 

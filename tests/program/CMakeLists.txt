@@ -6,7 +6,7 @@ add_executable(opensim_program_tests
   golden_command_test.cpp
   program_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/render/video_decode.cpp)
-target_link_libraries(opensim_program_tests PRIVATE opensim::demos PkgConfig::PROGRAM_TEST_FFMPEG nlohmann_json::nlohmann_json
+target_link_libraries(opensim_program_tests PRIVATE opensim::app PkgConfig::PROGRAM_TEST_FFMPEG nlohmann_json::nlohmann_json
                       GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_program_tests PRIVATE OPENSIM_PROGRAM="$<TARGET_FILE:opensim>"
   OPENSIM_GOLDEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tests/golden")

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "demos/demo.h"
-#include "render/image/image.h"
+#include "image/image.h"
 #include "tests/program/program_run.h"
 
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@
 #include <system_error>
 
 #include "base/output_file.h"
-#include "render/image/image.h"
+#include "image/image.h"
 #include "tools/make_assets/mesh_files.h"
 #include "tools/make_assets/meshes.h"
 #include "tools/make_assets/textures.h"
