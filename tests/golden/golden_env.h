@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "app/golden_stills.h"
 #include "demos/demo.h"
-#include "demos/golden_stills.h"
 #include "render/context.h"
 #include "render/renderer.h"
 #include "tests/golden/golden_config.h"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "demos/golden_stills.h"
+#include "app/golden_stills.h"
 #include "tests/golden/golden_config.h"
 
 namespace opensim::golden {

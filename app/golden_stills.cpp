@@ -1,4 +1,4 @@
-#include "demos/golden_stills.h"
+#include "app/golden_stills.h"
 
 #include <algorithm>
 #include <cstdio>
