@@ -6,8 +6,10 @@ add_library(opensim_image
   compare_alternates.cpp
   compare_filter.cpp
   compare_folders.cpp
+  compare_goldens.cpp
   compare_visual.cpp
   flip.cpp
+  golden_thresholds.cpp
   report.cpp
   ssim.cpp
 )
