@@ -7,6 +7,7 @@ add_library(opensim_sim
   collision.cpp
   curl_noise.cpp
   dormand_prince.cpp
+  emitter.cpp
   force.cpp
   force_jacobians.cpp
   forces.cpp

@@ -4,6 +4,7 @@ add_executable(opensim_sim_tests
   boids_test.cpp
   collision_test.cpp
   curl_noise_test.cpp
+  emitter_test.cpp
   impact_test.cpp
   forces_test.cpp
   gas_test.cpp

@@ -1,0 +1,130 @@
+#include "sim/emitter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace opensim::sim {
+
+Emitter::Emitter(ParticleSystem& ps, EmitterSpec spec)
+    : spec_(std::move(spec)), random_(spec_.seed, spec_.stream) {
+  if (spec_.capacity < 0 || spec_.burst < 0) throw std::invalid_argument("emitter: negative count");
+  const double now = ps.time();
+  first_ = ps.size();
+  alive_.assign(size_t(spec_.capacity), 0);
+  life_.assign(size_t(spec_.capacity), 0);
+  for (int k = spec_.capacity - 1; k >= 0; --k) free_.push_back(k);
+  const Eigen::Vector3d at = spec_.position.at(now);
+  for (int k = 0; k < spec_.capacity; ++k) {
+    ps.add(at, Eigen::Vector3d::Zero(), spec_.mass, spec_.charge);
+    ps.block(first_ + k);
+  }
+  if (spec_.start <= now) {
+    burstDone_ = true;
+    for (int b = 0; b < spec_.burst && !free_.empty(); ++b) {
+      const int k = free_.back();
+      free_.pop_back();
+      emit(ps, k, now, now);
+    }
+  }
+}
+
+double Emitter::draw(double mean, double spread, Spread how) {
+  if (spread == 0) return mean;
+  return how == Spread::Normal ? random_.normal(mean, spread)
+                               : random_.uniform(mean - spread, mean + spread);
+}
+
+void Emitter::emit(ParticleSystem& ps, int k, double birth, double now) {
+  const int i = first_ + k;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  switch (spec_.shape) {
+    case EmitterSpec::Shape::Point:
+      break;
+    case EmitterSpec::Shape::Sphere:
+      offset = spec_.radius * random_.inSphere();
+      break;
+    case EmitterSpec::Shape::Box:
+      offset = random_.inBox(-spec_.size / 2, spec_.size / 2);
+      break;
+    case EmitterSpec::Shape::Disc: {
+      const Eigen::Vector2d d = spec_.radius * random_.inDisc();
+      offset = {d.x(), 0, d.y()};
+      break;
+    }
+  }
+  Eigen::Vector3d v;
+  if (spec_.velocity == EmitterSpec::Velocity::Box) {
+    v = random_.inBox(spec_.velocityMin, spec_.velocityMax);
+  } else {
+    const Eigen::Vector3d dir = spec_.velocity == EmitterSpec::Velocity::Cone
+                                    ? random_.inCone(spec_.direction, spec_.angle)
+                                    : random_.onSphere();
+    v = std::max(0.0, draw(spec_.speed, spec_.speedSpread, spec_.speedDistribution)) * dir;
+  }
+  const double life =
+      std::max(0.0, draw(spec_.lifetime, spec_.lifetimeSpread, spec_.lifetimeDistribution));
+  const double age = now - birth;
+  ps.unblock(i);
+  ps.setPosition(i, spec_.position.at(birth) + offset + age * v);
+  ps.setVelocity(i, v);
+  ps.setLifetime(i, life - age);
+  life_[size_t(k)] = life;
+  alive_[size_t(k)] = 1;
+  ++born_;
+}
+
+void Emitter::park(ParticleSystem& ps, int k, double now) {
+  const int i = first_ + k;
+  alive_[size_t(k)] = 0;
+  ps.block(i);
+  ps.setPosition(i, spec_.position.at(now));
+  ps.setLifetime(i, 0);
+  free_.push_back(k);
+}
+
+void Emitter::update(ParticleSystem& ps, double dt) {
+  const double now = ps.time(), before = now - dt;
+  for (int k = 0; k < spec_.capacity; ++k) {
+    if (!alive_[size_t(k)]) continue;
+    const int i = first_ + k;
+    ps.setLifetime(i, ps.lifetime(i) - dt);
+    if (ps.lifetime(i) > 0) continue;
+    if (spec_.respawn && emitting(now)) {
+      emit(ps, k, now, now);
+    } else {
+      park(ps, k, now);
+    }
+  }
+  if (!burstDone_ && now >= spec_.start) {
+    burstDone_ = true;
+    for (int b = 0; b < spec_.burst && !free_.empty(); ++b) {
+      const int k = free_.back();
+      free_.pop_back();
+      emit(ps, k, std::max(before, spec_.start), now);
+    }
+  }
+  const double lo = std::max(before, spec_.start), hi = std::min(now, spec_.stop);
+  if (hi <= lo) return;
+  owed_ += std::max(0.0, spec_.rate.at(0.5 * (lo + hi))) * (hi - lo);
+  // A hair over: rate x dt products that are whole (30/s at 1/30 s) stay whole.
+  const auto births = static_cast<long long>(std::floor(owed_ + 1e-9));
+  owed_ -= double(births);
+  for (long long b = 0; b < births && !free_.empty(); ++b) {
+    const int k = free_.back();
+    free_.pop_back();
+    emit(ps, k, lo + (double(b) + 0.5) / double(births) * (hi - lo), now);
+  }
+}
+
+int Emitter::aliveCount() const {
+  return int(std::count(alive_.begin(), alive_.end(), std::uint8_t(1)));
+}
+
+double Emitter::ageFraction(const ParticleSystem& ps, int k) const {
+  const double life = life_[size_t(k)];
+  if (!alive_[size_t(k)] || life <= 0) return 1;
+  return std::clamp(1 - ps.lifetime(first_ + k) / life, 0.0, 1.0);
+}
+
+}  // namespace opensim::sim
