@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "demos/demo.h"
+#include "scene/scene.h"
 
 namespace opensim::demos {
 namespace fs = std::filesystem;
@@ -71,8 +72,13 @@ fs::path Assets::file(const std::string& relative) const {
 
 std::unique_ptr<Demo> DemoInfo::make(const std::vector<std::string>& assignments,
                                      const Assets& assets) const {
+  if (createFromSettings) {
+    std::vector<std::string> settings;  // a scene's keys: `emitter.X` is `emitters.X`
+    for (const auto& a : assignments) settings.push_back(scene::canonicalAssignment(a));
+    Params::resolve(name, params, settings);  // checks every value
+    return createFromSettings(settings, assets);
+  }
   const Params resolved = Params::resolve(name, params, assignments);  // checks every value
-  if (createFromSettings) return createFromSettings(assignments, assets);
   return create(resolved, assets);
 }
 

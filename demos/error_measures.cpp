@@ -1,5 +1,6 @@
 #include "demos/error_measures.h"
 
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -25,6 +26,18 @@ ErrorMeasure deviationFromReference(const std::string& sizeName, SceneSize size,
     // A scene whose particle count depends on the step has no particle-by-particle match.
     if (x.cols() != reference->cols()) return std::numeric_limits<double>::infinity();
     return x.cols() == 0 ? 0.0 : (x - *reference).colwise().norm().maxCoeff() / size(run);
+  };
+  return m;
+}
+
+ErrorMeasure rmsRadiusFromReference(double tolerance) {
+  ErrorMeasure m;
+  m.what = "|RMS radius - the reference's| / the reference's";
+  m.tolerance = tolerance;
+  m.atFrame = [](const Demo& run, const Eigen::Matrix3Xd* reference) {
+    const double mine = std::sqrt(run.particles().positions().colwise().squaredNorm().mean());
+    const double theirs = std::sqrt(reference->colwise().squaredNorm().mean());
+    return std::abs(mine - theirs) / theirs;
   };
   return m;
 }

@@ -26,6 +26,10 @@ ErrorMeasure deviationFromReference(const std::string& sizeName, SceneSize size,
 ErrorMeasure deviationFromReference(const std::string& sizeName, double size,
                                     double tolerance = 1e-3);
 
+// |RMS distance of the particles from the origin - the reference's| / the reference's: the
+// size of a cloud whose particles' own paths are chaotic (the fireball, thesis 5.2.2).
+ErrorMeasure rmsRadiusFromReference(double tolerance = 1e-2);
+
 // The simulation behind a demo (every demo is a ParticleDemo); throws std::logic_error naming
 // what needed it otherwise.
 const sim::Simulation& simulationOf(const Demo& demo, const char* who);

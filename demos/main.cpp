@@ -22,6 +22,7 @@
 #include "opensim/version.h"
 #include "render/context.h"
 #include "render/interrupt.h"
+#include "scene/scene.h"
 
 namespace od = opensim::demos;
 
@@ -204,6 +205,8 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
       demos.push_back(&od::findDemo(name));
     }
   }
+  // A scene's named tables by their singular too: `emitter.sparks.rate` is `emitters.sparks.rate`.
+  for (auto& s : options.settings) s = opensim::scene::canonicalAssignment(s);
   od::checkSettings(demos, options.settings);  // bad input fails before anything is written
   if (options.video && (options.width % 2 || options.height % 2)) {
     throw od::ParamError("--width " + std::to_string(options.width) + " --height " +

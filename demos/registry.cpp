@@ -18,7 +18,6 @@ DemoInfo waterDemo();           // 5.2.1
 DemoInfo fireballDemo();        // 5.2.2
 DemoInfo explosionDemo();       // 5.2.3
 DemoInfo fireworksDemo();       // 5.2.4
-DemoInfo clothDemo();           // 5.2.5
 DemoInfo reconstructionDemo();  // 5.3
 
 namespace {
@@ -52,8 +51,8 @@ std::deque<DemoInfo>& demos() {
         scene("charges"),  // 5.1.1
         planetsDemo(),
         scene("rope"),  // 5.1.3
-        collisionDemo(),  waterDemo(), fireballDemo(),       explosionDemo(),
-        fireworksDemo(),  clothDemo(), reconstructionDemo(),
+        collisionDemo(),  waterDemo(),    scene("fireball"),    explosionDemo(),
+        fireworksDemo(),  scene("cloth"), reconstructionDemo(),
     };
     // $OPENSIM_SCENES: folders of the user's scenes, separated by ':'.
     if (const char* env = std::getenv("OPENSIM_SCENES"); env && *env) {

@@ -30,8 +30,8 @@ std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
   out.push_back(integratorParam(sim::parseIntegrator(s.integrator)));
   out.push_back(stepParam(s.dt));
   for (const auto& k : s.keys) {
-    if (k.dotted.starts_with("params.") || k.dotted.starts_with("solver.") ||
-        k.dotted.ends_with(".kind"))
+    if (k.dotted.starts_with("params.") || k.dotted == "solver.integrator" ||
+        k.dotted == "solver.dt" || k.dotted.ends_with(".kind"))
       continue;
     using scene::Type;
     const auto& spec = k.spec;
@@ -53,7 +53,7 @@ std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
 }
 
 ErrorMeasure measureOf(const scene::Scene& s) {
-  // "deviation" is the only measure the schema offers so far.
+  if (s.accuracy.measure == "rms-radius") return rmsRadiusFromReference(s.accuracy.tolerance);
   return deviationFromReference(
       s.accuracy.sizeName,
       [](const Demo& run) { return static_cast<const SceneDemo&>(run).scene().look.size; },
@@ -74,6 +74,31 @@ SceneDemo::SceneDemo(const scene::SceneSource& source, const Assets& assets)
   }
   std::snprintf(text, sizeof text, "dt=%g", scene_.dt);
   parameters_ += "integrator=" + scene_.integrator + ", " + text;
+  timeline();  // events at time 0
+  for (const auto& set : scene_.sets)
+    if (set.style == "trails") historyFrames_ = std::max(historyFrames_, size_t(set.trail));
+  if (historyFrames_ > 0) history_.push_back(sim_.particles().positions().cast<float>());
+}
+
+void SceneDemo::step(double frameSeconds) {
+  if (scene_.substeps > 0) maxDt_ = frameSeconds / scene_.substeps;
+  ParticleDemo::step(frameSeconds);
+  if (historyFrames_ == 0) return;
+  history_.push_back(sim_.particles().positions().cast<float>());
+  if (history_.size() > historyFrames_) history_.pop_front();
+}
+
+void SceneDemo::afterStep(double dt) {
+  for (const auto& e : scene_.emitters) e->update(sim_.particles(), dt);
+  timeline();
+}
+
+void SceneDemo::timeline() {
+  const double t = sim_.time();
+  for (const auto& apply : scene_.animations) apply(t);
+  // A hair of slack: n steps of 1/30 add up to a little under n/30.
+  while (nextEvent_ < scene_.events.size() && scene_.events[nextEvent_].time <= t + 1e-9)
+    scene_.events[nextEvent_++].fire(sim_.particles());
 }
 
 void SceneDemo::draw(DrawContext& context) const {

@@ -3,6 +3,7 @@
 // scenes/; `opensim render rope` and `opensim render scenes/rope.toml` are the same run.
 #pragma once
 
+#include <deque>
 #include <filesystem>
 
 #include "demos/particle_demo.h"
@@ -14,11 +15,21 @@ class SceneDemo : public ParticleDemo {
  public:
   // Throws scene::SceneError with every error of the file.
   SceneDemo(const scene::SceneSource& source, const Assets& assets);
+  void step(double frameSeconds) override;  // and keeps the frames trails draw
   void draw(DrawContext& context) const override;
   const scene::Scene& scene() const { return scene_; }
+  // The particle positions of the last frames, newest last (as many as the longest trail).
+  const std::deque<Eigen::Matrix3Xf>& history() const { return history_; }
+
+ protected:
+  void afterStep(double dt) override;  // the emitters, keyframed values, events
 
  private:
+  void timeline();  // keyframed values and due events at the current time
   scene::Scene scene_;
+  size_t nextEvent_ = 0;
+  size_t historyFrames_ = 0;
+  std::deque<Eigen::Matrix3Xf> history_;
 };
 
 // A view: how a scene is drawn (its camera, its sets' styles, its decorations). The generic

@@ -1,13 +1,15 @@
 // The views a scene's [look] may name: the generic orbit, and the named components for what
 // the format's generic pieces do not say (the rope's tube and support, thesis 5.1.3; the charges'
-// axis, 5.1.1). Adding one: a function here, an entry in kViews, and its name in the schema's
-// look.view choices.
+// axis, 5.1.1; the cloth's rail, 5.2.5). Adding one: a function here, an entry in kViews, and its
+// name in the schema's look.view choices.
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "demos/drawing.h"
+#include "demos/field_drawing.h"
 #include "demos/scene_demo.h"
+#include "sim/spring_system.h"
 
 namespace opensim::demos {
 namespace {
@@ -21,25 +23,116 @@ void drawSpringOverlay(render::Renderer& r, const SceneDemo& demo, const DrawCon
   for (const auto* springs : demo.scene().springs) drawSprings(r, demo.particles(), *springs, 2.0f);
 }
 
+// `stops` evenly spaced over [0, 1], joined linearly, at s.
+template <class T>
+T overLife(const std::vector<T>& stops, double s) {
+  if (stops.size() == 1) return stops.front();
+  const double at = std::clamp(s, 0.0, 1.0) * double(stops.size() - 1);
+  const size_t k = std::min(size_t(at), stops.size() - 2);
+  return stops[k] + (stops[k + 1] - stops[k]) * (at - double(k));
+}
+
+// One set by its style. An emitter's living particles only, in size groups when their size
+// changes over life (a draw call draws one size).
+void drawSet(render::Renderer& r, const SceneDemo& demo, const scene::SetLook& set,
+             const std::vector<render::Vec3f>& x) {
+  if (set.style == "none" || set.count == 0) return;
+  const auto alive = [&](int k) { return !set.emitter || set.emitter->alive(k); };
+  if (set.style == "lines") {  // particle i to i + 1
+    std::vector<render::Vec3f> ends;
+    for (int k = 0; k + 1 < set.count; ++k)
+      if (alive(k) && alive(k + 1))
+        ends.insert(ends.end(), {x[size_t(set.first + k)], x[size_t(set.first + k + 1)]});
+    r.drawLines(ends, colour(set.color), float(set.radius));
+    return;
+  }
+  if (set.style == "trails") {  // each particle's path over the last frames
+    const auto& h = demo.history();
+    std::vector<render::Vec3f> ends;
+    const size_t from = h.size() > size_t(set.trail) ? h.size() - size_t(set.trail) : 0;
+    for (int k = 0; k < set.count; ++k) {
+      if (!alive(k)) continue;
+      const int i = set.first + k;
+      for (size_t f = from; f + 1 < h.size(); ++f)
+        if (i < h[f].cols()) ends.insert(ends.end(), {h[f].col(i), h[f + 1].col(i)});
+    }
+    r.drawLines(ends, colour(set.color), float(set.radius));
+    return;
+  }
+  if (set.style == "surface") {  // the mesh's triangles where its particles are now
+    sim::Mesh mesh = *set.mesh;
+    sim::updateMeshFromParticles(mesh, demo.particles(), {set.first, set.count});
+    render::Material material;
+    material.color = colour(set.color);
+    if (!set.texture.empty()) material.texture = &r.texture(set.texture);
+    r.drawMesh(toMeshData(mesh), material);
+    return;
+  }
+  constexpr int kSizeGroups = 16;
+  const bool sized = set.emitter && !set.sizes.empty();
+  std::vector<std::vector<render::Vec3f>> centres(sized ? kSizeGroups : 1);
+  std::vector<std::vector<render::Color>> colours(centres.size());
+  for (int k = 0; k < set.count; ++k) {
+    if (set.emitter && !set.emitter->alive(k)) continue;
+    const double age = set.emitter ? set.emitter->ageFraction(demo.particles(), k) : 0;
+    const size_t group = sized ? std::min(size_t(age * kSizeGroups), size_t(kSizeGroups - 1)) : 0;
+    centres[group].push_back(x[size_t(set.first + k)]);
+    colours[group].push_back(
+        colour(set.emitter && !set.colors.empty() ? overLife(set.colors, age) : set.color));
+  }
+  for (size_t g = 0; g < centres.size(); ++g) {
+    if (centres[g].empty()) continue;
+    const double factor = sized ? overLife(set.sizes, (double(g) + 0.5) / kSizeGroups) : 1;
+    if (set.style == "spheres") {
+      // Lit spheres take one colour: the group's first (a set without life has one).
+      r.drawSpheres(centres[g], float(factor * set.radius), colours[g].front());
+    } else {
+      const render::Texture* texture = set.texture.empty() ? nullptr : &r.texture(set.texture);
+      r.drawSprites(centres[g], colours[g], float(factor * set.size), texture,
+                    set.additive ? render::Blend::Additive : render::Blend::Alpha);
+    }
+  }
+}
+
 // Any scene: a camera orbiting look.target, the ground, each set by its style, the overlays.
 void orbitView(const SceneDemo& demo, DrawContext& c) {
   auto& r = c.renderer;
   const auto& look = demo.scene().look;
   const float size = float(look.size);
-  const float azimuth = float(look.azimuth + look.spin * demo.time());
+  const double t = demo.time();
   render::Background background;
-  background.top = background.bottom = colour(look.background);
-  r.beginFrame(render::Camera::orbit(look.target.cast<float>(), float(look.distance) * size,
-                                     azimuth, float(look.elevation)),
-               background);
+  background.top = colour(look.background);
+  background.bottom = colour(look.backgroundBottom);
+  const render::Vec3f target =
+      (look.target.at(t) +
+       (look.follow >= 0 ? demo.particles().position(look.follow) : Eigen::Vector3d::Zero()))
+          .cast<float>();
+  render::Camera camera;
+  if (look.camera == "fixed") {
+    camera.eye = look.eye.at(t).cast<float>();
+    camera.target = target;
+    camera.farPlane = std::max(camera.farPlane, 4 * (camera.eye - target).norm());
+  } else {
+    camera = render::Camera::orbit(target, float(look.distance.at(t)) * size,
+                                   float(look.azimuth.at(t) + look.spin * t),
+                                   float(look.elevation.at(t)));
+  }
+  r.beginFrame(camera, background);
   if (look.ground) r.drawGround(float(look.groundY), 1.5f * size, size / 10);
-  const auto x = toFloat(demo.particles().positions());
-  for (const auto& set : demo.scene().sets) {
-    if (set.style != "spheres" || set.count == 0) continue;
-    r.drawSpheres({x.data() + set.first, size_t(set.count)}, float(set.radius), colour(set.color));
+  // The overlays first: sprites and other see-through styles blend over them.
+  if (c.overlays.field) {
+    for (const auto* field : demo.scene().fields) {
+      drawFieldBox(r, *field);
+      const float arrow = look.fieldArrow > 0 ? float(look.fieldArrow)
+                                              : 0.45f * float(field->cellSize().minCoeff());
+      drawFieldArrows(r, *field, {1, -1, 0}, arrow);
+    }
   }
   drawSpringOverlay(r, demo, c);
-  drawParticleOverlays(r, demo.simulation(), c.overlays, 0.12f * size);
+  drawParticleOverlays(r, demo.simulation(), c.overlays,
+                       look.overlayScale > 0 ? float(look.overlayScale) : 0.12f * size);
+  const auto x = toFloat(demo.particles().positions());
+  for (const auto& set : demo.scene().sets) drawSet(r, demo, set, x);
 }
 
 // Catmull-Rom points through the particles (`perSegment` per spring), so the tube bends
@@ -156,6 +249,47 @@ void chargesAxisView(const SceneDemo& demo, DrawContext& c) {
   drawParticleOverlays(r, demo.simulation(), c.overlays, 4.0f);
 }
 
+// The cloth (thesis 5.2.5): every mesh set's textured surface where its particles are, hung
+// from a rail through its blocked particles, seen from the front, from above while it lies
+// flat and lower as it falls, swinging slowly from side to side.
+void clothRailView(const SceneDemo& demo, DrawContext& c) {
+  auto& r = c.renderer;
+  const auto& ps = demo.particles();
+  const double t = demo.time();
+  const float azimuth = 38.0f + 22.0f * float(std::sin(0.35 * t));
+  const float elevation = 10.0f + 22.0f * float(std::exp(-t / 3.0));
+  r.beginFrame(render::Camera::orbit({0, -55, -25}, 235, azimuth, elevation),
+               render::Background{{0.30f, 0.34f, 0.42f, 1}, {0.07f, 0.08f, 0.10f, 1}},
+               render::Light{{-0.45f, -0.8f, -0.6f}, {1, 0.98f, 0.94f}, 0.32f});
+  std::vector<render::Vec3f> held;  // the blocked particles, which hang from the rail
+  for (const auto& set : demo.scene().sets) {
+    if (!set.mesh) continue;
+    sim::Mesh cloth = *set.mesh;
+    sim::updateMeshFromParticles(cloth, ps, {set.first, set.count});
+    render::Material fabric;
+    fabric.color = colour(set.color);
+    if (!set.texture.empty()) fabric.texture = &r.texture(set.texture);
+    fabric.specular = 0.08f;
+    fabric.shininess = 12;
+    fabric.doubleSided = true;
+    r.drawMesh(toMeshData(cloth), fabric);
+    for (int i = set.first; i < set.first + set.count; ++i)
+      if (ps.isBlocked(i)) held.push_back(ps.position(i).cast<float>());
+  }
+  if (held.size() >= 2) {  // the rail, a little past the first and last clip
+    const render::Vec3f lift(0, 0.6f, 0), a = held.front(), b = held.back();
+    const render::Vec3f along = (b - a).normalized();
+    r.drawLines(std::vector<render::Vec3f>{a - 12 * along + lift, b + 12 * along + lift},
+                {0.55f, 0.42f, 0.30f, 1}, 7);
+    std::vector<render::Vec3f> clips;
+    for (const auto& h : held) clips.push_back(h + lift);
+    r.drawSpheres(clips, 1.2f, {0.8f, 0.8f, 0.85f, 1});
+  }
+  if (c.overlays.springs)
+    for (const auto* springs : demo.scene().springs) drawSprings(r, ps, *springs, 1.2f);
+  drawParticleOverlays(r, demo.simulation(), c.overlays, 12.0f);
+}
+
 struct NamedView {
   const char* name;
   View view;
@@ -164,6 +298,7 @@ constexpr NamedView kViews[] = {
     {"orbit", orbitView},
     {"rope-swing", ropeSwingView},
     {"charges-axis", chargesAxisView},
+    {"cloth-rail", clothRailView},
 };
 
 }  // namespace

@@ -4,7 +4,7 @@
 pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
-add_library(opensim_scenes diagnostics.cpp reader.cpp schema.cpp kinds.cpp expression_force.cpp scene.cpp)
+add_library(opensim_scenes diagnostics.cpp reader.cpp schema.cpp kinds.cpp emitters.cpp events.cpp expression_force.cpp scene.cpp)
 add_library(opensim::scenes ALIAS opensim_scenes)
 target_include_directories(opensim_scenes PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(opensim_scenes PUBLIC opensim::io opensim::sim PkgConfig::TOMLPLUSPLUS PkgConfig::MUPARSER

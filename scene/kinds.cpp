@@ -50,6 +50,14 @@ void addSet(Reader& r, Build& b, const std::vector<Eigen::Vector3d>& positions,
     ps.add(positions[size_t(i)], ownVelocity ? velocities[size_t(i)] : velocity,
            ownMass ? masses[size_t(i)] : mass, ownCharge ? charges[size_t(i)] : charge);
   }
+  // A random start velocity each, uniform in a ball (the same seed, the same velocities).
+  if (const double speed = r.number("velocity_random"); speed > 0) {
+    sim::Random random(std::uint64_t(r.integer("velocity_seed")));
+    for (int i = first; i < first + n; ++i) {
+      const Eigen::Vector3d base = ps.velocity(i), kick = speed * random.inSphere();
+      ps.setVelocity(i, base.isZero() ? kick : Eigen::Vector3d(base + kick));
+    }
+  }
   for (int i : r.integers("blocked")) {
     if (i < 0 || i >= n) {
       r.error("blocked", "particle " + std::to_string(i) + " is not in the set (0.." +
@@ -134,27 +142,36 @@ void meshSet(Reader& r, Build& b) {
 }
 
 void weight(Reader& r, Build& b) {
-  b.sim.forces().add<sim::Weight>(r.vec3("g"));
+  const auto g = r.vec3Track("g");
+  auto* f = &b.sim.forces().add<sim::Weight>(g.at(0));
+  b.animate(g, [f](const Eigen::Vector3d& v) { f->g = v; });
 }
 
 void viscosity(Reader& r, Build& b) {
-  const double k = r.number("k");
-  if (k > 0) b.sim.forces().add<sim::Viscosity>(k);  // k = 0: no force (nothing to add)
+  const auto k = r.track("k");
+  if (k.constant() && k.at(0) == 0) return;  // k = 0: no force (nothing to add)
+  auto* f = &b.sim.forces().add<sim::Viscosity>(k.at(0));
+  b.animate(k, [f](double v) { f->k = v; });
 }
 
 void gravitation(Reader& r, Build& b) {
-  b.sim.forces().add<sim::PairwiseGravitation>(r.number("G"), r.number("softening"));
+  const auto G = r.track("G");
+  auto* f = &b.sim.forces().add<sim::PairwiseGravitation>(G.at(0), r.number("softening"));
+  b.animate(G, [f](double v) { f->G = v; });
 }
 
 void coulomb(Reader& r, Build& b) {
-  b.sim.forces().add<sim::PairwiseCoulomb>(r.number("C"), r.number("softening"));
+  const auto C = r.track("C");
+  auto* f = &b.sim.forces().add<sim::PairwiseCoulomb>(C.at(0), r.number("softening"));
+  b.animate(C, [f](double v) { f->C = v; });
 }
 
 // Damped springs of one set: a chain (i, i+1), explicit pairs, or the edges of its mesh.
 void springs(Reader& r, Build& b) {
   const SetRange* set = b.set(r, "set");
   const std::string topology = r.text("topology");
-  const double rest = r.number("rest"), ks = r.number("ks"), kd = r.number("kd");
+  const auto ksTrack = r.track("ks"), kdTrack = r.track("kd");
+  const double rest = r.number("rest"), ks = ksTrack.at(0), kd = kdTrack.at(0);
   const auto pairs = r.integers("pairs");
   if (!set) return;
   const auto& x = b.sim.particles().positions();
@@ -182,7 +199,16 @@ void springs(Reader& r, Build& b) {
         *set->mesh, rest >= 0 ? sim::RestLength::fixed(rest) : sim::RestLength::edgeLength(), ks,
         kd, set->first);
   }
-  b.springs.push_back(&b.sim.forces().add<sim::SpringForce>(std::move(list)).springs);
+  auto* springs = &b.sim.forces().add<sim::SpringForce>(std::move(list)).springs;
+  b.springs.push_back(springs);
+  const auto setAll = [springs](const double* newKs, const double* newKd) {
+    for (int s = 0; s < springs->size(); ++s) {
+      const auto& old = (*springs)[s];
+      springs->set(s, old.rest, newKs ? *newKs : old.ks, newKd ? *newKd : old.kd);
+    }
+  };
+  b.animate(ksTrack, [setAll](double v) { setAll(&v, nullptr); });
+  b.animate(kdTrack, [setAll](double v) { setAll(nullptr, &v); });
 }
 
 void voxelField(Reader& r, Build& b) {
@@ -200,7 +226,8 @@ void voxelField(Reader& r, Build& b) {
     const Eigen::Vector3d centre = grid.centre();
     grid = sim::sphereSurfaceField(std::move(grid), centre, radius, magnitude);
   }
-  b.sim.forces().add<sim::VoxelFieldForce>(std::move(grid));
+  const auto* field = &b.sim.forces().add<sim::VoxelFieldForce>(std::move(grid)).field;
+  if (b.fields) b.fields->push_back(field);
 }
 
 void expression(Reader& r, Build& b) {
@@ -267,20 +294,42 @@ void meshCollider(Reader& r, Build& b) {
   }
 }
 
-const std::vector<std::string> kStyles{"spheres", "none"};
-
 }  // namespace
 
-const Keys& setKeys() {
-  static const Keys keys{
-      number("mass", "1", 1e-12, kInf, "", "mass of every particle"),
-      number("charge", "0", -kInf, kInf, "", "charge of every particle (Coulomb)"),
-      keyOf("velocity", Type::Vec3, "[0, 0, 0]", "start velocity of every particle"),
-      keyOf("blocked", Type::Integers, "[]", "particles (indices in the set) that never move"),
-      choiceOf("style", kStyles, "how the generic view draws the set"),
-      number("style_radius", "1", 0, kInf, "length", "sphere radius in the generic view"),
-      keyOf("style_color", Type::Color, "[0.9, 0.9, 0.9, 1]", "colour in the generic view"),
+Keys styleKeys(const std::string& defaultStyle) {
+  std::vector<std::string> styles{"spheres", "sprites", "lines", "trails", "surface", "none"};
+  std::erase(styles, defaultStyle);
+  styles.insert(styles.begin(), defaultStyle);
+  return {
+      choiceOf("style", styles,
+               "how the generic view draws it: lines join particle i to i+1; trails draw each "
+               "particle's last `style_trail` frames; surface draws a mesh set's triangles"),
+      number("style_radius", "1", 0, kInf, "length", "spheres: radius"),
+      number("style_size", "1", 0, kInf, "length", "sprites: side of each camera-facing square"),
+      keyOf("style_color", Type::Color, "[0.9, 0.9, 0.9, 1]", "colour"),
+      keyOf("style_texture", Type::String, "",
+            "sprites, surface: image file beside the scene or in the assets folder (sprites "
+            "without one: a soft spot)"),
+      choiceOf("style_blend", {"additive", "alpha"},
+               "sprites: additive (glows, order-free) or alpha (covers)"),
+      integer("style_trail", "10", 1, 1000, "trails: frames of each particle's path drawn"),
   };
+}
+
+const Keys& setKeys() {
+  static const Keys keys = [] {
+    Keys k{
+        number("mass", "1", 1e-12, kInf, "", "mass of every particle"),
+        number("charge", "0", -kInf, kInf, "", "charge of every particle (Coulomb)"),
+        keyOf("velocity", Type::Vec3, "[0, 0, 0]", "start velocity of every particle"),
+        number("velocity_random", "0", 0, kInf, "length/s",
+               "adds to each a random velocity uniform in a ball of this radius"),
+        integer("velocity_seed", "1", 0, 2147483647, "seed of the random velocities"),
+        keyOf("blocked", Type::Integers, "[]", "particles (indices in the set) that never move"),
+    };
+    for (auto& s : styleKeys("spheres")) k.push_back(s);
+    return k;
+  }();
   return keys;
 }
 
@@ -336,20 +385,20 @@ const std::vector<KindEntry>& forceKinds() {
   static const std::vector<KindEntry> kinds{
       {{"weight",
         "f = m g on every particle (thesis 3.4.1)",
-        {keyOf("g", Type::Vec3, "[0, -9, 0]", "acceleration of gravity")}},
+        {animated(keyOf("g", Type::Vec3, "[0, -9, 0]", "acceleration of gravity"))}},
        weight},
       {{"viscosity",
         "air drag f = -k v (thesis 3.4.2); k = 0 adds nothing",
-        {number("k", kRequired, 0, kInf, "", "drag coefficient")}},
+        {animated(number("k", kRequired, 0, kInf, "", "drag coefficient"))}},
        viscosity},
       {{"gravitation",
         "pairwise f = G m1 m2 / r^2 (thesis 3.4.3)",
-        {number("G", "1", 0, kInf, "", "gravitational constant"),
+        {animated(number("G", "1", 0, kInf, "", "gravitational constant")),
          number("softening", "0", 0, kInf, "length", "eps in r^2 + eps^2")}},
        gravitation},
       {{"coulomb",
         "pairwise f = C q1 q2 / r^2, like charges repel (thesis 3.4.4)",
-        {number("C", "200", -kInf, kInf, "", "Coulomb constant"),
+        {animated(number("C", "200", -kInf, kInf, "", "Coulomb constant")),
          number("softening", "0", 0, kInf, "length", "eps in r^2 + eps^2")}},
        coulomb},
       {{"springs",
@@ -358,8 +407,8 @@ const std::vector<KindEntry>& forceKinds() {
          choiceOf("topology", {"chain", "pairs", "mesh-edges"}, "which particles are joined"),
          number("rest", "-1", -1, kInf, "length",
                 "rest length; -1: the start distance (mesh: edge length)"),
-         number("ks", kRequired, 0, kInf, "", "stiffness"),
-         number("kd", "0", 0, kInf, "", "damping along the spring"),
+         animated(number("ks", kRequired, 0, kInf, "", "stiffness")),
+         animated(number("kd", "0", 0, kInf, "", "damping along the spring")),
          keyOf("pairs", Type::Integers, "[]",
                "topology 'pairs': i0, j0, i1, j1, ... (set indices)")}},
        springs},

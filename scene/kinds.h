@@ -13,6 +13,7 @@
 #include "sim/mesh.h"
 #include "sim/simulation.h"
 #include "sim/spring.h"
+#include "sim/voxel_grid.h"
 
 namespace opensim::scene {
 
@@ -22,12 +23,29 @@ struct SetRange {
   std::shared_ptr<sim::Mesh> mesh;  // the mesh a `mesh` set was built from (for surfaces)
 };
 
+// Something that happens once at `time` (an [events.NAME] entry).
+struct TimedEvent {
+  double time = 0;
+  std::function<void(sim::ParticleSystem&)> fire;
+};
+
 // The scene being built.
 struct Build {
   sim::Simulation& sim;
   std::map<std::string, SetRange>& sets;
   std::vector<const sim::SpringList*>& springs;  // every spring force's list (overlays)
   std::filesystem::path sceneFolder, assetsFolder;
+  // What changes during the run: keyframed values, set at the start of every solver step
+  // from the time then, and the events.
+  std::vector<std::function<void(double)>>* animations = nullptr;
+  std::vector<TimedEvent>* events = nullptr;
+  std::vector<const sim::VectorField*>* fields = nullptr;  // voxel fields (the field overlay)
+  // Keeps `apply(track.at(t))` running when `track` changes with time.
+  template <class T, class Apply>
+  void animate(const sim::Keyframes<T>& track, Apply apply) const {
+    if (!track.constant() && animations)
+      animations->push_back([track, apply](double t) { apply(track.at(t)); });
+  }
   // A file named by a scene: beside the scene file, else in the assets folder.
   std::filesystem::path file(const std::string& name) const;
   // The set named by key `key` of r (reported there when unknown); null then.
@@ -46,5 +64,7 @@ const std::vector<KindEntry>& colliderKinds();
 const Keys& setKeys();
 const Keys& forceKeys();
 const Keys& colliderKeys();
+// The look keys of a set or an emitter (style, style_radius, ...), `defaultStyle` first.
+Keys styleKeys(const std::string& defaultStyle);
 
 }  // namespace opensim::scene

@@ -220,6 +220,109 @@ std::vector<Eigen::Vector3d> Reader::points(const std::string& key) {
   return out;
 }
 
+std::vector<Eigen::Vector4d> Reader::colors(const std::string& key) {
+  const toml::node* n = node(key);
+  std::vector<Eigen::Vector4d> out;
+  if (!n) return out;
+  const auto* array = n->as_array();
+  if (!array) {
+    error(key,
+          "expected an array of colours [[r, g, b, a], ...], got " + std::string(tomlTypeName(*n)));
+    return out;
+  }
+  for (const auto& item : *array) {
+    const auto* c = item.as_array();
+    double v[4] = {0, 0, 0, 1};
+    bool ok = c && (c->size() == 3 || c->size() == 4);
+    for (size_t k = 0; ok && k < c->size(); ++k)
+      ok = toNumber(key, *c->get(k), v[k]) && v[k] >= 0 && v[k] <= 1;
+    if (!ok) {
+      context_.diagnostics.error(placeOf(item), path_ + "." + key,
+                                 "expected a colour [r, g, b] or [r, g, b, a], each in [0, 1]");
+      return {};
+    }
+    out.emplace_back(v[0], v[1], v[2], v[3]);
+  }
+  record(key, std::to_string(out.size()) + " colours");
+  return out;
+}
+
+bool Reader::keyframes(const std::string& key, size_t width,
+                       std::vector<std::pair<double, std::vector<double>>>& keys,
+                       sim::Keyframes<double>::Interpolation& how, bool& failed) {
+  failed = false;
+  how = sim::Keyframes<double>::Interpolation::Linear;
+  const toml::node* n = table_.get(key);
+  if (!n) return false;
+  const toml::node* list = n;
+  const std::string expected = "keyframes [[t, " + std::string(width == 1 ? "value" : "x, y, z") +
+                               "], ...] with increasing t";
+  if (const auto* t = n->as_table()) {
+    Reader inner(context_, *t, (path_.empty() ? "" : path_ + ".") + key,
+                 {keyOf("keys", Type::Points, kRequired, "the keys"),
+                  choiceOf("interpolation", {"linear", "step"}, "between keys")});
+    if (inner.text("interpolation") == "step") how = sim::Keyframes<double>::Interpolation::Step;
+    inner.finish();
+    list = t->get("keys");
+    if (!list) {
+      inner.error("keys", "missing; expected " + expected);
+      failed = true;
+      return false;
+    }
+  }
+  const auto* array = list->as_array();
+  // A plain value: a number, or [x, y, z] for a vector.
+  if (!array || array->empty() || !array->get(0)->is_array()) {
+    if (list == n) return false;
+    context_.diagnostics.error(placeOf(*list), path_ + "." + key, "expected " + expected);
+    failed = true;
+    return false;
+  }
+  for (const auto& item : *array) {
+    const auto* k = item.as_array();
+    std::vector<double> v(width + 1);
+    bool ok = k && k->size() == width + 1;
+    for (size_t j = 0; ok && j <= width; ++j) ok = toNumber(key, *k->get(j), v[j]);
+    for (size_t j = 1; ok && j <= width; ++j) ok = v[j] >= spec(key).min && v[j] <= spec(key).max;
+    if (ok && !keys.empty() && !(v[0] > keys.back().first)) ok = false;
+    if (!ok) {
+      context_.diagnostics.error(
+          placeOf(item), path_ + "." + key,
+          "expected " + expected +
+              (spec(key).rangeText().empty() ? "" : ", values " + spec(key).rangeText()));
+      failed = true;
+      return false;
+    }
+    keys.emplace_back(v[0], std::vector<double>(v.begin() + 1, v.end()));
+  }
+  // In `list --params` with its value at the first key: --set replaces the keys with a constant.
+  record(key, width == 1 ? formatNumber(keys.front().second[0]) : "keyframes");
+  return true;
+}
+
+sim::Keyframes<double> Reader::track(const std::string& key) {
+  std::vector<std::pair<double, std::vector<double>>> keys;
+  sim::Keyframes<double>::Interpolation how;
+  bool failed = false;
+  if (!keyframes(key, 1, keys, how, failed)) return failed ? 0.0 : number(key);
+  std::vector<std::pair<double, double>> out;
+  for (auto& [t, v] : keys) out.emplace_back(t, v[0]);
+  return {out, how};
+}
+
+sim::Keyframes<Eigen::Vector3d> Reader::vec3Track(const std::string& key) {
+  std::vector<std::pair<double, std::vector<double>>> keys;
+  sim::Keyframes<double>::Interpolation how;
+  bool failed = false;
+  if (!keyframes(key, 3, keys, how, failed))
+    return failed ? Eigen::Vector3d::Zero() : Eigen::Vector3d(vec3(key));
+  std::vector<std::pair<double, Eigen::Vector3d>> out;
+  for (auto& [t, v] : keys) out.emplace_back(t, Eigen::Vector3d(v[0], v[1], v[2]));
+  return {out, how == sim::Keyframes<double>::Interpolation::Step
+                   ? sim::Keyframes<Eigen::Vector3d>::Interpolation::Step
+                   : sim::Keyframes<Eigen::Vector3d>::Interpolation::Linear};
+}
+
 void Reader::finish() {
   std::vector<std::string> valid;
   for (const auto& k : keys_) valid.push_back(k.key);

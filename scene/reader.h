@@ -15,6 +15,7 @@
 
 #include "scene/diagnostics.h"
 #include "scene/schema.h"
+#include "sim/keyframes.h"
 
 namespace opensim::scene {
 
@@ -48,6 +49,10 @@ class Reader {
   std::vector<int> integers(const std::string& key);
   std::vector<double> numbers(const std::string& key);
   std::vector<Eigen::Vector3d> points(const std::string& key);
+  std::vector<Eigen::Vector4d> colors(const std::string& key);
+  // A key the schema marks `animated`: a constant as number()/vec3() read it, or keyframes.
+  sim::Keyframes<double> track(const std::string& key);
+  sim::Keyframes<Eigen::Vector3d> vec3Track(const std::string& key);
   bool has(const std::string& key) const { return table_.contains(key); }
 
   // Reports an error at the key's value (or at the table when the key is absent).
@@ -67,6 +72,11 @@ class Reader {
   bool toNumber(const std::string& key, const toml::node& n, double& out);
   bool inRange(const std::string& key, double value);
   void record(const std::string& key, std::string value);
+  // The keyframes of an animated key, `width` values after each time; false when the key
+  // holds a plain value (nothing reported) or after an error (`failed`, reported).
+  bool keyframes(const std::string& key, size_t width,
+                 std::vector<std::pair<double, std::vector<double>>>& keys,
+                 sim::Keyframes<double>::Interpolation& how, bool& failed);
 
   ReadContext& context_;
   const toml::table& table_;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "scene/emitters.h"
+#include "scene/events.h"
 #include "sim/integrator.h"
 
 namespace opensim::scene {
@@ -157,7 +159,68 @@ void readEntries(ReadContext& c, const toml::table& tree, const TableSpec& spec,
   }
 }
 
+// The style keys of a set or an emitter.
+SetLook readStyle(Reader& r, const std::string& name, const SetRange& range, const Build& b) {
+  SetLook look;
+  look.name = name;
+  look.style = r.text("style");
+  look.first = range.first;
+  look.count = range.count;
+  look.radius = r.number("style_radius");
+  look.size = r.number("style_size");
+  look.color = r.color("style_color");
+  if (const std::string texture = r.text("style_texture"); !texture.empty()) {
+    look.texture = b.file(texture);
+    std::error_code ec;
+    if (!fs::is_regular_file(look.texture, ec))
+      r.error("style_texture",
+              "no image '" + texture + "' beside the scene or in " + b.assetsFolder.string());
+  }
+  look.additive = r.text("style_blend") == "additive";
+  look.trail = r.integer("style_trail");
+  look.mesh = range.mesh;
+  if (look.style == "surface" && !look.mesh)
+    r.error("style", "'surface' draws a mesh: a set of kind 'mesh'");
+  return look;
+}
+
+void readEmitters(ReadContext& c, const toml::table& tree, Scene& scene, Build& b) {
+  const TableSpec& spec = *findTable("emitters");
+  std::uint64_t stream = 0;
+  for (const auto& [name, node] : inFileOrder(c, tableAt(c, tree, "emitters", "emitters"))) {
+    const std::string path = "emitters." + name;
+    if (!node->is_table()) {
+      c.diagnostics.error(placeOf(*node), path, "expected a table");
+      continue;
+    }
+    Reader r(c, *node->as_table(), path, spec.keys);
+    if (scene.ranges.count(name))
+      c.diagnostics.error(placeOf(*node), path, "a set of that name is made already");
+    const sim::EmitterSpec emitter = readEmitter(r, stream++);
+    SetLook look = readStyle(r, name, {}, b);
+    look.colors = r.colors("colors");
+    look.sizes = r.numbers("sizes");
+    r.finish();
+    auto e = std::make_shared<sim::Emitter>(b.sim.particles(), emitter);
+    scene.ranges[name] = {e->first(), e->capacity(), nullptr};
+    look.first = e->first();
+    look.count = e->capacity();
+    look.emitter = e.get();
+    scene.emitters.push_back(std::move(e));
+    scene.sets.push_back(std::move(look));
+  }
+}
+
 }  // namespace
+
+std::string canonicalAssignment(const std::string& assignment) {
+  const auto dot = assignment.find('.'), eq = assignment.find('=');
+  if (dot == std::string::npos || dot > eq) return assignment;
+  const std::string head = assignment.substr(0, dot);
+  const TableSpec* plural = findTable(head + "s");
+  if (findTable(head) || !plural || !plural->named) return assignment;
+  return head + "s" + assignment.substr(dot);
+}
 
 SceneSource SceneSource::read(const fs::path& file) {
   SceneSource s;
@@ -177,7 +240,7 @@ void SceneSource::set(const std::vector<std::string>& assignments) {
       d.error({}, a, "expected key=value");
       continue;
     }
-    std::string key = a.substr(0, eq);
+    std::string key = canonicalAssignment(a).substr(0, canonicalAssignment(a).find('='));
     const std::string text = a.substr(eq + 1);
     const auto* params = tree_.get("params");
     if (key.find('.') == std::string::npos) {
@@ -233,39 +296,60 @@ Scene SceneSource::build(sim::Simulation& sim, const fs::path& assets) const {
   Reader solver(c, tableAt(c, tree_, "solver", "solver"), "solver", findTable("solver")->keys);
   scene.integrator = solver.text("integrator");
   scene.dt = solver.number("dt");
+  scene.substeps = solver.integer("substeps");
   solver.finish();
   sim.setIntegrator(sim::parseIntegrator(scene.integrator));
 
-  Build b{sim, scene.ranges, scene.springs, file_.parent_path(), assets};
+  Build b{sim,    scene.ranges,      scene.springs, file_.parent_path(),
+          assets, &scene.animations, &scene.events, &scene.fields};
   readEntries(c, tree_, *findTable("sets"), setKinds(), b);
   // The generic view's per-set look, in the order the sets were made.
   for (const auto& [name, node] : inFileOrder(c, tableAt(c, tree_, "sets", "sets"))) {
     auto range = scene.ranges.find(name);
     if (range == scene.ranges.end() || !node->is_table()) continue;
     Reader r(c, *node->as_table(), "sets." + name, setKeys());
-    scene.sets.push_back({name, r.text("style"), range->second.first, range->second.count,
-                          r.number("style_radius"), r.color("style_color")});
+    scene.sets.push_back(readStyle(r, name, range->second, b));
   }
   c.read.erase(std::remove_if(c.read.begin(), c.read.end(),
                               [&, seen = std::map<std::string, int>()](const ReadKey& k) mutable {
                                 return seen[k.dotted]++ > 0;
                               }),
                c.read.end());
+  readEmitters(c, tree_, scene, b);
   readEntries(c, tree_, *findTable("forces"), forceKinds(), b);
   readEntries(c, tree_, *findTable("colliders"), colliderKinds(), b);
+  readEntries(c, tree_, *findTable("events"), eventKinds(), b);
+  std::stable_sort(scene.events.begin(), scene.events.end(),
+                   [](const TimedEvent& a, const TimedEvent& e) { return a.time < e.time; });
 
   Reader look(c, tableAt(c, tree_, "look", "look"), "look", findTable("look")->keys);
   Look& l = scene.look;
   l.view = look.text("view");
   l.size = look.number("size");
-  l.target = look.vec3("target");
-  l.distance = look.number("distance");
-  l.azimuth = look.number("azimuth");
-  l.elevation = look.number("elevation");
+  l.camera = look.text("camera");
+  l.target = look.vec3Track("target");
+  l.eye = look.vec3Track("eye");
+  l.distance = look.track("distance");
+  l.azimuth = look.track("azimuth");
+  l.elevation = look.track("elevation");
   l.spin = look.number("spin");
+  if (l.camera == "follow" && !look.has("follow_set")) {
+    look.error("camera", "'follow' needs `follow_set`, the set it follows");
+  } else if (l.camera == "follow") {
+    const int k = look.integer("follow_particle");
+    if (const SetRange* followed = b.set(look, "follow_set"); followed && k >= followed->count)
+      look.error("follow_particle",
+                 "the set has " + std::to_string(followed->count) + " particles");
+    else if (followed)
+      l.follow = followed->first + k;
+  }
   l.ground = look.flag("ground");
   l.groundY = look.number("ground_y");
+  l.overlayScale = look.number("overlay_scale");
+  l.fieldArrow = look.number("field_arrow");
   l.background = look.color("background");
+  l.backgroundBottom =
+      look.has("background_bottom") ? look.color("background_bottom") : l.background;
   look.finish();
 
   Reader acc(c, tableAt(c, tree_, "accuracy", "accuracy"), "accuracy", findTable("accuracy")->keys);

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "scene/diagnostics.h"
 #include "scene/kinds.h"
 #include "scene/reader.h"
+#include "sim/emitter.h"
 
 namespace opensim::scene {
 
@@ -23,22 +25,34 @@ struct SceneParam {
   bool integer = false;
 };
 
-// A particle set as the generic view draws it.
+// A particle set or an emitter as the generic view draws it.
 struct SetLook {
   std::string name, style;
   int first = 0, count = 0;
-  double radius = 1;
+  double radius = 1, size = 1;
   Eigen::Vector4d color{1, 1, 1, 1};
+  std::filesystem::path texture;  // sprites; empty: a soft spot
+  bool additive = true;           // sprites' blend
+  // An emitter's: only its living particles are drawn, coloured and sized by age.
+  const sim::Emitter* emitter = nullptr;
+  std::vector<Eigen::Vector4d> colors;    // over life, evenly spaced
+  std::vector<double> sizes;              // over life, factors
+  int trail = 0;                          // trails: frames kept
+  std::shared_ptr<const sim::Mesh> mesh;  // surface: the set's mesh
 };
 
 struct Look {
   std::string view;
   double size = 100;
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();
-  double distance = 2, azimuth = 30, elevation = 20, spin = 0;
+  std::string camera = "orbit";  // orbit, fixed, follow
+  sim::Keyframes<Eigen::Vector3d> target{Eigen::Vector3d::Zero()}, eye{Eigen::Vector3d::Zero()};
+  sim::Keyframes<double> distance{2.0}, azimuth{30.0}, elevation{20.0};
+  double spin = 0;
+  int follow = -1;  // follow: the particle's index in the system
   bool ground = true;
   double groundY = 0;
-  Eigen::Vector4d background{0, 0, 0, 1};
+  double overlayScale = 0, fieldArrow = 0;  // 0: from size, from the cells
+  Eigen::Vector4d background{0, 0, 0, 1}, backgroundBottom{0, 0, 0, 1};
 };
 
 struct Accuracy {
@@ -53,11 +67,16 @@ struct Scene {
   std::vector<double> stills;
   std::string integrator;
   double dt = 1.0 / 30;
+  int substeps = 0;  // a frame's solver steps; 0: from dt
   std::vector<SceneParam> params;
   std::vector<ReadKey> keys;  // every key read, dotted (list --params, --set)
   std::vector<SetLook> sets;
   std::map<std::string, SetRange> ranges;
   std::vector<const sim::SpringList*> springs;
+  std::vector<std::shared_ptr<sim::Emitter>> emitters;  // updated after every solver step
+  std::vector<std::function<void(double)>> animations;  // keyframed values, at a time
+  std::vector<TimedEvent> events;                       // by time, in the order written
+  std::vector<const sim::VectorField*> fields;          // the voxel fields (overlay)
   Look look;
   Accuracy accuracy;
 };
@@ -87,6 +106,10 @@ class SceneSource {
   toml::table tree_;
   std::vector<std::string> files_;  // the file and its includes, includes first
 };
+
+// "emitter.sparks.rate=2000" as "emitters.sparks.rate=2000": a named table may be called by
+// its singular (emitter, set, force, collider); anything else is returned as it is.
+std::string canonicalAssignment(const std::string& assignment);
 
 // Checks a file completely (reads and builds it): the errors, none when it is valid.
 std::vector<Diagnostic> check(const std::filesystem::path& file,

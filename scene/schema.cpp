@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "scene/emitters.h"
+#include "scene/events.h"
 #include "scene/kinds.h"
 #include "sim/integrator.h"
 
@@ -51,6 +53,8 @@ const char* typeName(Type type) {
       return "[[x, y, z], ...]";
     case Type::Numbers:
       return "[numbers]";
+    case Type::Colors:
+      return "[[r, g, b, a], ...]";
   }
   return "?";
 }
@@ -92,6 +96,11 @@ KeySpec choiceOf(std::string key, std::vector<std::string> choices, std::string 
   KeySpec k{std::move(key), Type::Choice, choices.front(), -kInf, kInf, "", std::move(help), {}};
   k.choices = std::move(choices);
   return k;
+}
+
+KeySpec animated(KeySpec spec) {
+  spec.animated = true;
+  return spec;
 }
 
 Keys TableSpec::keysFor(const std::string& kind) const {
@@ -137,38 +146,67 @@ const std::vector<TableSpec>& tables() {
       {"sets",
        "particle sets, made in the order written (their particles are numbered in that order)",
        true, setKeys(), kindsOf(setKinds())},
+      {"emitters",
+       "emitters: particles born at a rate with a lifetime, numbered after the sets (each is "
+       "also a set of its name); `--set emitter.NAME.rate=2000`",
+       true,
+       emitterKeys(),
+       {}},
       {"forces", "forces, summed in the order written", true, forceKeys(), kindsOf(forceKinds())},
       {"colliders", "colliders, applied in the order written after every step", true,
        colliderKeys(), kindsOf(colliderKinds())},
+      {"events",
+       "what happens once at a time, after the solver step that reaches it (in time order; "
+       "at one time in the order written)",
+       true, eventKeys(), kindsOf(eventKinds())},
       {"solver",
        "how the scene is stepped",
        false,
        {choiceOf("integrator", integratorNames(), "numerical integrator (thesis 3.3)"),
         number("dt", "0.0333333333333333", 1e-6, 1, "s",
-               "largest solver step; frames are split into equal steps no larger")},
+               "largest solver step; frames are split into equal steps no larger"),
+        integer("substeps", "0", 0, 100000,
+                "solver steps a frame, whatever the frame rate (0: from dt)")},
        {}},
       {"look",
        "how the scene is drawn",
        false,
-       {choiceOf("view", {"orbit", "rope-swing", "charges-axis"},
+       {choiceOf("view", {"orbit", "rope-swing", "charges-axis", "cloth-rail"},
                  "the view: 'orbit' draws every set by its style under an orbiting camera; others "
                  "are named components"),
         number("size", "100", 1e-9, kInf, "length",
                "the scene's size: framing, arrow lengths, the error measure"),
-        keyOf("target", Type::Vec3, "[0, 0, 0]", "orbit: the point looked at"),
-        number("distance", "2", 0, kInf, "sizes", "orbit: camera distance, in units of `size`"),
-        number("azimuth", "30", -kInf, kInf, "degrees", "orbit: start angle about y"),
-        number("elevation", "20", -89, 89, "degrees", "orbit: angle above the xz plane"),
-        number("spin", "0", -kInf, kInf, "degrees/s", "orbit: azimuth change per second"),
+        choiceOf("camera", {"orbit", "fixed", "follow"},
+                 "orbit: around `target`; fixed: from `eye` at `target`; follow: orbit around a "
+                 "particle (follow_set, follow_particle) offset by `target`"),
+        animated(keyOf("target", Type::Vec3, "[0, 0, 0]", "the point looked at")),
+        animated(keyOf("eye", Type::Vec3, "[0, 0, 100]", "fixed: where the camera is")),
+        animated(number("distance", "2", 0, kInf, "sizes",
+                        "orbit, follow: camera distance, in units of `size`")),
+        animated(number("azimuth", "30", -kInf, kInf, "degrees", "orbit, follow: angle about y")),
+        animated(number("elevation", "20", -89, 89, "degrees",
+                        "orbit, follow: angle above the xz plane")),
+        number("spin", "0", -kInf, kInf, "degrees/s", "orbit, follow: azimuth added per second"),
+        keyOf("follow_set", Type::String, "", "follow: the particle's set"),
+        integer("follow_particle", "0", 0, 1e8, "follow: its index in the set"),
         keyOf("ground", Type::Bool, "true", "orbit: draw the ground plane"),
+        number("overlay_scale", "0", 0, kInf, "length",
+               "orbit: the length of the velocity and force arrows (0: 0.12 size)"),
+        number("field_arrow", "0", 0, kInf, "length",
+               "orbit: the longest arrow of `--show field` (0: 0.45 of a cell)"),
         number("ground_y", "0", -kInf, kInf, "length", "orbit: the ground's height"),
-        keyOf("background", Type::Color, "[0.08, 0.09, 0.12, 1]", "orbit: background colour")},
+        keyOf("background", Type::Color, "[0.08, 0.09, 0.12, 1]",
+              "orbit: background colour (the top, when background_bottom is given)"),
+        keyOf("background_bottom", Type::Color, "[0.08, 0.09, 0.12, 1]",
+              "orbit: the bottom of a vertical gradient (default: `background`)")},
        {}},
       {"accuracy",
        "how the scene measures its error (`--tolerance`, `opensim bench demos`)",
        false,
-       {choiceOf("measure", {"deviation"},
-                 "deviation: max particle distance from a fine RK4 run, divided by look.size"),
+       {choiceOf("measure", {"deviation", "rms-radius"},
+                 "deviation: max particle distance from a fine RK4 run, divided by look.size; "
+                 "rms-radius: the RMS distance from the origin against the fine run's, "
+                 "relatively (a chaotic cloud's size)"),
         keyOf("size_name", Type::String, "the scene's size", "what look.size is, for reports"),
         number("tolerance", "0.001", 1e-12, 1, "", "the error the default solver keeps")},
        {}},
@@ -220,8 +258,19 @@ std::string jsonType(const KeySpec& k) {
     case Type::Points:
       return R"("type": "array", "items": {"type": "array", "minItems": 3, "maxItems": 3, "items": )" +
              number + "}";
+    case Type::Colors:
+      return R"("type": "array", "items": {"type": "array", "minItems": 3, "maxItems": 4, "items": {"type": "number", "minimum": 0, "maximum": 1}})";
   }
   return "";
+}
+
+// A keyframed key: its plain type, or [[t, value...], ...], or {keys, interpolation}.
+std::string jsonAnimated(const KeySpec& k) {
+  const std::string keys =
+      R"({"type": "array", "items": {"type": "array", "minItems": 2, "items": {"type": ["number", "string"]}}})";
+  return R"("anyOf": [{)" + jsonType(k) + "}, " + keys +
+         R"(, {"type": "object", "additionalProperties": false, "required": ["keys"], "properties": {"keys": )" +
+         keys + R"(, "interpolation": {"enum": ["linear", "step"]}}}])";
 }
 
 std::string jsonProperties(const Keys& keys, const std::string& indent) {
@@ -235,7 +284,9 @@ std::string jsonProperties(const Keys& keys, const std::string& indent) {
       if (k.min != -kInf) extra += ", \"minimum\": " + formatNumber(k.min);
       if (k.max != kInf) extra += ", \"maximum\": " + formatNumber(k.max);
     }
-    out += (out.empty() ? "" : ",\n") + indent + jsonString(k.key) + ": {" + jsonType(k) + extra +
+    if (k.animated) extra.clear();  // bounds apply inside the keys
+    out += (out.empty() ? "" : ",\n") + indent + jsonString(k.key) + ": {" +
+           (k.animated ? jsonAnimated(k) : jsonType(k)) + extra +
            ", \"description\": " + jsonString(desc) + "}";
   }
   return out;
@@ -296,8 +347,8 @@ std::string markdownKeys(const Keys& keys) {
     std::string def = k.required()            ? "required"
                       : k.defaultText.empty() ? "`\"\"`"
                                               : "`" + k.defaultText + "`";
-    out += "| `" + k.key + "` | " + typeName(k.type) + " | " + k.unit + " | " + def + " | " +
-           k.rangeText() + " | " + k.help + " |\n";
+    out += "| `" + k.key + "` | " + typeName(k.type) + (k.animated ? ", keyframed" : "") + " | " +
+           k.unit + " | " + def + " | " + k.rangeText() + " | " + k.help + " |\n";
   }
   return out;
 }

@@ -25,6 +25,7 @@ enum class Type {
   Integers,  // [i, j, ...]
   Points,    // [[x, y, z], ...]
   Numbers,   // [a, b, ...]
+  Colors,    // [[r, g, b, a], ...]
 };
 const char* typeName(Type type);
 
@@ -39,6 +40,9 @@ struct KeySpec {
   std::string unit;  // "" = none
   std::string help;
   std::vector<std::string> choices;  // Choice
+  // Number or Vec3 that may be keyframed: [[t, value...], ...] (linear), or
+  // { keys = [[t, value...], ...], interpolation = "step" }.
+  bool animated = false;
   bool required() const { return defaultText == kRequired; }
   std::string rangeText() const;  // "[0, 1]", "one of a, b", "" when unbounded
 };
@@ -49,6 +53,7 @@ KeySpec number(std::string key, std::string defaultText, double min, double max,
 KeySpec integer(std::string key, std::string defaultText, double min, double max, std::string help);
 KeySpec keyOf(std::string key, Type type, std::string defaultText, std::string help);
 KeySpec choiceOf(std::string key, std::vector<std::string> choices, std::string help);
+KeySpec animated(KeySpec spec);  // the same key, keyframes allowed
 
 // One thing a named table may be: `kind = name` adds `keys` to the table's common keys.
 struct Kind {

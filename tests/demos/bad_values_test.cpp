@@ -37,7 +37,8 @@ INSTANTIATE_TEST_SUITE_P(
     Demos, RefusedValues,
     testing::Values(
         BadValues{"cloth", {"ks=-1", "kd=1e9", "viscosity=-0.1", "g=abc", "dt=0"}},
-        BadValues{"fireball", {"speed=-1", "force=0", "texture=maybe", "size=0", "mass=x"}},
+        BadValues{"fireball",
+                  {"speed=-1", "force=0", "sets.fireball.style_blend=maybe", "size=0", "mass=x"}},
         BadValues{"reconstruction",
                   {"radius=200", "gain=-1", "viscosity=x", "scale=3", "timelapse=0"}},
         BadValues{"water", {"ks=-1", "ks=abc", "pull=1000", "particle=0", "particle=31"}},

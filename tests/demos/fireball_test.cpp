@@ -84,8 +84,8 @@ TEST(FireballDemo, MassSetsTheTimeScaleAsSqrtM) {
 }
 
 TEST(FireballDemo, TextureChangesTheLookNotThePhysics) {
-  auto textured = makeFireball({"texture=on"});
-  auto plain = makeFireball({"texture=off"});
+  auto textured = makeFireball();
+  auto plain = makeFireball({"sets.fireball.style_blend=alpha", "size=60"});
   for (int f = 0; f < 90; ++f) {
     textured->step(kFrame);
     plain->step(kFrame);
