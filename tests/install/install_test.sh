@@ -39,7 +39,7 @@ install)
   ;;
 find-package)
   configure "$work/find-package" -S "$consumer" -DCMAKE_PREFIX_PATH="$prefix" \
-    -DOPENSIM_COMPONENTS="base;sim;io;image;render;analysis;scenes;demos"
+    -DOPENSIM_COMPONENTS="base;sim;io;image;render;analysis;scenes;demos;app"
   cmake --build "$work/find-package"
   "$work/find-package/consumer"
   "$work/find-package/consumer_render"
