@@ -1,5 +1,6 @@
 #include "demos/error_measures.h"
 
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -25,6 +26,24 @@ ErrorMeasure deviationFromReference(const std::string& sizeName, SceneSize size,
     // A scene whose particle count depends on the step has no particle-by-particle match.
     if (x.cols() != reference->cols()) return std::numeric_limits<double>::infinity();
     return x.cols() == 0 ? 0.0 : (x - *reference).colwise().norm().maxCoeff() / size(run);
+  };
+  return m;
+}
+
+double rmsExtent(const Eigen::Matrix3Xd& x) {
+  if (x.cols() == 0) return 0;
+  const Eigen::Vector3d centre = x.rowwise().mean();
+  return std::sqrt((x.colwise() - centre).colwise().squaredNorm().mean());
+}
+
+ErrorMeasure extentAgainstReference(double tolerance) {
+  ErrorMeasure m;
+  m.what = "relative difference of the RMS extent from the reference's";
+  m.tolerance = tolerance;
+  m.atFrame = [](const Demo& run, const Eigen::Matrix3Xd* reference) {
+    const double expected = rmsExtent(*reference);
+    const double got = rmsExtent(run.particles().positions());
+    return expected > 0 ? std::abs(got - expected) / expected : std::abs(got);
   };
   return m;
 }

@@ -26,6 +26,14 @@ ErrorMeasure deviationFromReference(const std::string& sizeName, SceneSize size,
 ErrorMeasure deviationFromReference(const std::string& sizeName, double size,
                                     double tolerance = 1e-3);
 
+// The RMS distance of the points x from their centroid (a flock's or a cloud's extent).
+double rmsExtent(const Eigen::Matrix3Xd& x);
+
+// For chaotic scenes, whose particles part from any reference run however fine the solver:
+// |extent(run) - extent(reference)| / extent(reference), a statistic of the whole set that a
+// good solver keeps although the trajectories differ.
+ErrorMeasure extentAgainstReference(double tolerance);
+
 // The simulation behind a demo (every demo is a ParticleDemo); throws std::logic_error naming
 // what needed it otherwise.
 const sim::Simulation& simulationOf(const Demo& demo, const char* who);

@@ -52,8 +52,19 @@ std::deque<DemoInfo>& demos() {
         scene("charges"),  // 5.1.1
         planetsDemo(),
         scene("rope"),  // 5.1.3
-        collisionDemo(),  waterDemo(), fireballDemo(),       explosionDemo(),
-        fireworksDemo(),  clothDemo(), reconstructionDemo(),
+        collisionDemo(),
+        waterDemo(),
+        fireballDemo(),
+        explosionDemo(),
+        fireworksDemo(),
+        clothDemo(),
+        reconstructionDemo(),
+        // New effects, scene files only: the thesis's "gases" and "flock" (in its table of
+        // contents, with no listing), then two it lacks.
+        scene("gases"),
+        scene("flock"),
+        scene("smoke"),
+        scene("sparks"),
     };
     // $OPENSIM_SCENES: folders of the user's scenes, separated by ':'.
     if (const char* env = std::getenv("OPENSIM_SCENES"); env && *env) {

@@ -53,7 +53,7 @@ std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
 }
 
 ErrorMeasure measureOf(const scene::Scene& s) {
-  // "deviation" is the only measure the schema offers so far.
+  if (s.accuracy.measure == "extent") return extentAgainstReference(s.accuracy.tolerance);
   return deviationFromReference(
       s.accuracy.sizeName,
       [](const Demo& run) { return static_cast<const SceneDemo&>(run).scene().look.size; },

@@ -21,6 +21,31 @@ void drawSpringOverlay(render::Renderer& r, const SceneDemo& demo, const DrawCon
   for (const auto* springs : demo.scene().springs) drawSprings(r, demo.particles(), *springs, 2.0f);
 }
 
+// Box colliders as their twelve edges, mesh colliders as a grey surface.
+void drawColliderShapes(render::Renderer& r, const scene::Scene& scene) {
+  for (const auto& shape : scene.colliderShapes) {
+    if (shape.mesh) {
+      render::Material stone;
+      stone.color = {0.42f, 0.45f, 0.5f, 1};
+      stone.specular = 0.3f;
+      r.drawMesh(toMeshData(*shape.mesh), stone);
+      continue;
+    }
+    std::vector<render::Vec3f> edges;
+    const render::Vec3f lo = shape.lo.cast<float>(), hi = shape.hi.cast<float>();
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 4; ++k) {  // the four edges along axis a
+        render::Vec3f p = lo;
+        p[(a + 1) % 3] = (k & 1) ? hi[(a + 1) % 3] : lo[(a + 1) % 3];
+        p[(a + 2) % 3] = (k & 2) ? hi[(a + 2) % 3] : lo[(a + 2) % 3];
+        render::Vec3f q = p;
+        q[a] = hi[a];
+        edges.insert(edges.end(), {p, q});
+      }
+    r.drawLines(edges, {0.6f, 0.7f, 0.85f, 0.7f}, 1.5f);
+  }
+}
+
 // Any scene: a camera orbiting look.target, the ground, each set by its style, the overlays.
 void orbitView(const SceneDemo& demo, DrawContext& c) {
   auto& r = c.renderer;
@@ -33,6 +58,7 @@ void orbitView(const SceneDemo& demo, DrawContext& c) {
                                      azimuth, float(look.elevation)),
                background);
   if (look.ground) r.drawGround(float(look.groundY), 1.5f * size, size / 10);
+  drawColliderShapes(r, demo.scene());
   const auto x = toFloat(demo.particles().positions());
   for (const auto& set : demo.scene().sets) {
     if (set.style != "spheres" || set.count == 0) continue;

@@ -5,7 +5,10 @@
 
 #include "io/mesh_io.h"
 #include "scene/expression_force.h"
+#include "sim/boids.h"
+#include "sim/curl_noise.h"
 #include "sim/forces.h"
+#include "sim/gas.h"
 #include "sim/random.h"
 #include "sim/spring_system.h"
 #include "sim/voxel_grid.h"
@@ -112,7 +115,19 @@ void randomSet(Reader& r, Build& b) {
         x.push_back(centre + Eigen::Vector3d(radius * c.x(), height * y, radius * c.z()));
     }
   }
-  addSet(r, b, x);
+  // Random velocities (effects group): drawn after every position, so a scene without a
+  // `speed` keeps its points.
+  const double speed = r.number("speed"), spread = r.number("speed_spread");
+  const Eigen::Vector3d direction = r.vec3("direction");
+  const double angle = r.number("angle") * M_PI / 180;
+  if (speed == 0) return addSet(r, b, x);
+  if (direction.norm() == 0) return r.error("direction", "a zero direction");
+  std::vector<Eigen::Vector3d> v;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double s = speed * (1 + spread * (2 * random.uniform() - 1));
+    v.push_back(r.vec3("velocity") + s * random.inCone(direction.normalized(), angle));
+  }
+  addSet(r, b, x, {}, {}, v);
 }
 
 // A particle per vertex of a mesh file, in the file's vertex order.
@@ -216,6 +231,37 @@ void expression(Reader& r, Build& b) {
   }
 }
 
+// Effects group (gases, flock, smoke, sparks): Reynolds's boids, curl noise, hard spheres.
+void boids(Reader& r, Build& b) {
+  sim::BoidRules rules;
+  rules.radius = r.number("radius");
+  rules.separation = r.number("separation");
+  rules.separate = r.number("separate");
+  rules.align = r.number("align");
+  rules.cohere = r.number("cohere");
+  rules.cruise = r.number("cruise");
+  rules.speedRate = r.number("speed_rate");
+  rules.home = r.vec3("home");
+  rules.reach = r.number("reach");
+  rules.homeRate = r.number("home_rate");
+  if (rules.separation > rules.radius) return r.error("separation", "larger than `radius`");
+  b.sim.forces().add<sim::BoidsForce>(rules);
+}
+
+void curlNoise(Reader& r, Build& b) {
+  sim::CurlNoiseParams p;
+  p.scale = r.number("scale");
+  p.speed = r.number("speed");
+  p.evolve = r.number("evolve");
+  p.seed = std::uint64_t(r.integer("seed"));
+  b.sim.forces().add<sim::CurlNoiseForce>(p, r.number("k"));
+}
+
+void hardSpheres(Reader& r, Build& b) {
+  auto spheres = std::make_shared<sim::HardSpheres>(r.number("radius"), r.number("restitution"));
+  b.sim.addAfterStep([spheres](sim::ParticleSystem& ps, double) { spheres->resolve(ps); });
+}
+
 void planeCollider(Reader& r, Build& b) {
   const Eigen::Vector3d normal = r.vec3("normal"), point = r.vec3("point");
   const double e = r.number("restitution");
@@ -252,16 +298,22 @@ void boxCollider(Reader& r, Build& b) {
     b.sim.colliders().add<sim::PlaneCollider>(sim::Plane::throughPoint(n, lo), e);
     b.sim.colliders().add<sim::PlaneCollider>(sim::Plane::throughPoint(-n, hi), e);
   }
+  if (b.shapes) b.shapes->push_back({lo, hi, nullptr});
 }
 
 void meshCollider(Reader& r, Build& b) {
   const std::string name = r.text("file");
   const double e = r.number("restitution"), tolerance = r.number("tolerance");
   try {
-    const sim::Mesh mesh = io::loadMesh(b.file(name));
-    for (const auto& t : mesh.triangles)
-      addTriangle(r, b, mesh.vertices[size_t(t[0])], mesh.vertices[size_t(t[1])],
-                  mesh.vertices[size_t(t[2])], e, tolerance, false);
+    auto mesh = std::make_shared<sim::Mesh>(io::loadMesh(b.file(name)));
+    if (tolerance == 0) {  // one collider behind a bounding box: paths far away cost one test
+      b.sim.colliders().add<sim::MeshCollider>(*mesh, e);
+    } else {
+      for (const auto& t : mesh->triangles)
+        addTriangle(r, b, mesh->vertices[size_t(t[0])], mesh->vertices[size_t(t[1])],
+                    mesh->vertices[size_t(t[2])], e, tolerance, false);
+    }
+    if (b.shapes) b.shapes->push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), mesh});
   } catch (const std::exception& err) {
     r.error("file", err.what());
   }
@@ -315,7 +367,14 @@ const std::vector<KindEntry>& setKinds() {
          keyOf("size", Type::Vec3, "[1, 1, 1]", "box side lengths"),
          number("radius", "1", 0, kInf, "", "sphere/disc radius, cone radius at its height"),
          number("height", "1", 0, kInf, "", "cone height"),
-         integer("seed", "1", 0, 2147483647, "random seed (same seed, same points)")}},
+         integer("seed", "1", 0, 2147483647, "random seed (same seed, same points)"),
+         number("speed", "0", 0, kInf, "length/s",
+                "each particle also gets this speed in a random direction (added to `velocity`)"),
+         number("speed_spread", "0", 0, 1, "",
+                "speeds uniform in speed * [1 - spread, 1 + spread]"),
+         keyOf("direction", Type::Vec3, "[0, 1, 0]", "the axis of the random directions"),
+         number("angle", "180", 0, 180, "degrees",
+                "directions uniform within this angle of `direction` (180: any direction)")}},
        randomSet},
       {{"mesh",
         "a particle per vertex of a mesh file (assimp: ASE, OBJ, ...)",
@@ -379,6 +438,31 @@ const std::vector<KindEntry>& forceKinds() {
          keyOf("fy", Type::String, "0", "y component of the force"),
          keyOf("fz", Type::String, "0", "z component of the force")}},
        expression},
+      // Effects group (gases, flock, smoke, sparks).
+      {{"boids",
+        "Reynolds's flocking rules (separation, alignment, cohesion) and a cruise speed, "
+        "neighbours found with a uniform grid: O(n) a step",
+        {number("radius", "2", 1e-9, kInf, "length", "the neighbourhood a boid sees"),
+         number("separation", "0.7", 0, kInf, "length", "nearer than this, push apart"),
+         number("separate", "1.5", 0, kInf, "length/s^2",
+                "separation weight: a = w sum (x_i - x_j) separation / d^2"),
+         number("align", "1", 0, kInf, "1/s", "alignment rate: a = w (mean v_j - v_i)"),
+         number("cohere", "0.4", 0, kInf, "1/s^2", "cohesion rate: a = w (centre_j - x_i)"),
+         number("cruise", "1", 0, kInf, "length/s", "preferred speed"),
+         number("speed_rate", "0.5", 0, kInf, "1/s", "rate of the pull to the cruise speed"),
+         keyOf("home", Type::Vec3, "[0, 0, 0]", "the centre of the bounds"),
+         number("reach", "0", 0, kInf, "length", "beyond this distance from `home`, turn back"),
+         number("home_rate", "0", 0, kInf, "1/s^2",
+                "how hard: a = -w (x - home)(1 - reach / |x - home|) (0: no bounds)")}},
+       boids},
+      {{"curl-noise",
+        "drag towards a divergence-free curl-noise flow (Bridson 2007): f = m k (u(x, t) - v)",
+        {number("scale", "1", 1e-9, kInf, "length", "size of the swirls"),
+         number("speed", "1", -kInf, kInf, "length/s", "the flow's speed scale"),
+         number("evolve", "0.2", -kInf, kInf, "1/s", "how fast the pattern changes"),
+         integer("seed", "1", 0, 2147483647, "noise seed"),
+         number("k", "5", 0, kInf, "1/s", "how fast particles take the flow's velocity")}},
+       curlNoise},
   };
   return kinds;
 }
@@ -416,6 +500,12 @@ const std::vector<KindEntry>& colliderKinds() {
                "mesh file, beside the scene or in the assets folder"),
          number("tolerance", "0", 0, kInf, "length", "inside-test tolerance")}},
        meshCollider},
+      // Effects group (gases, flock, smoke, sparks).
+      {{"hard-spheres",
+        "every particle a sphere of `radius`: touching pairs that approach bounce off each "
+        "other (after the other colliders, each step)",
+        {number("radius", kRequired, 1e-9, kInf, "length", "sphere radius")}},
+       hardSpheres},
   };
   return kinds;
 }

@@ -22,12 +22,19 @@ struct SetRange {
   std::shared_ptr<sim::Mesh> mesh;  // the mesh a `mesh` set was built from (for surfaces)
 };
 
+// A collider as the generic view draws it: a box's edges, or a mesh's surface.
+struct ColliderShape {
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();  // box
+  std::shared_ptr<sim::Mesh> mesh;                                             // mesh
+};
+
 // The scene being built.
 struct Build {
   sim::Simulation& sim;
   std::map<std::string, SetRange>& sets;
   std::vector<const sim::SpringList*>& springs;  // every spring force's list (overlays)
   std::filesystem::path sceneFolder, assetsFolder;
+  std::vector<ColliderShape>* shapes = nullptr;  // the colliders the generic view draws
   // A file named by a scene: beside the scene file, else in the assets folder.
   std::filesystem::path file(const std::string& name) const;
   // The set named by key `key` of r (reported there when unknown); null then.

@@ -236,7 +236,7 @@ Scene SceneSource::build(sim::Simulation& sim, const fs::path& assets) const {
   solver.finish();
   sim.setIntegrator(sim::parseIntegrator(scene.integrator));
 
-  Build b{sim, scene.ranges, scene.springs, file_.parent_path(), assets};
+  Build b{sim, scene.ranges, scene.springs, file_.parent_path(), assets, &scene.colliderShapes};
   readEntries(c, tree_, *findTable("sets"), setKinds(), b);
   // The generic view's per-set look, in the order the sets were made.
   for (const auto& [name, node] : inFileOrder(c, tableAt(c, tree_, "sets", "sets"))) {

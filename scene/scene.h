@@ -58,6 +58,7 @@ struct Scene {
   std::vector<SetLook> sets;
   std::map<std::string, SetRange> ranges;
   std::vector<const sim::SpringList*> springs;
+  std::vector<ColliderShape> colliderShapes;  // boxes and meshes, for the generic view
   Look look;
   Accuracy accuracy;
 };

@@ -167,8 +167,10 @@ const std::vector<TableSpec>& tables() {
       {"accuracy",
        "how the scene measures its error (`--tolerance`, `opensim bench demos`)",
        false,
-       {choiceOf("measure", {"deviation"},
-                 "deviation: max particle distance from a fine RK4 run, divided by look.size"),
+       {choiceOf("measure", {"deviation", "extent"},
+                 "deviation: max particle distance from a fine RK4 run, divided by look.size; "
+                 "extent (chaotic scenes): the relative difference of the RMS distance of the "
+                 "particles from their centroid, run against that fine run"),
         keyOf("size_name", Type::String, "the scene's size", "what look.size is, for reports"),
         number("tolerance", "0.001", 1e-12, 1, "", "the error the default solver keeps")},
        {}},

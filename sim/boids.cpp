@@ -9,6 +9,8 @@ namespace opensim::sim {
 BoidsForce::BoidsForce(const BoidRules& r) : rules(r) {
   if (!(r.radius > 0) || !(r.separation >= 0) || r.separation > r.radius)
     throw std::invalid_argument("BoidsForce: need radius > 0 and 0 <= separation <= radius");
+  if (!(r.reach >= 0) || !(r.homeRate >= 0) || !r.home.allFinite())
+    throw std::invalid_argument("BoidsForce: need reach >= 0, homeRate >= 0 and a finite home");
 }
 
 void BoidsForce::accumulate(const ParticleSystem& system, const Eigen::Matrix3Xd& x,
@@ -41,6 +43,9 @@ void BoidsForce::accumulate(const ParticleSystem& system, const Eigen::Matrix3Xd
       if (count > 0) a += r.align * (meanV / count - vi) + r.cohere * (centre / count - xi);
       const double speed = vi.norm();
       if (speed > 0) a += r.speedRate * (r.cruise - speed) * vi / speed;
+      const Eigen::Vector3d out = xi - r.home;
+      if (r.homeRate > 0 && out.norm() > r.reach)
+        a -= r.homeRate * (1 - r.reach / out.norm()) * out;
       f.col(i) += system.masses()[i] * a;
     }
   });

@@ -5,6 +5,8 @@
 // in the grid's fixed order, boids split across the task pool: any thread count, same bits.
 #pragma once
 
+#include <Eigen/Core>
+
 #include "sim/force.h"
 #include "sim/neighbour_grid.h"
 
@@ -18,6 +20,11 @@ struct BoidRules {
   double cohere = 0.4;      // cohesion rate (1/s^2): a = w (centre_j - x_i)
   double cruise = 1.0;      // preferred speed (length/s)
   double speedRate = 0.5;   // rate of the pull to cruise speed (1/s)
+  // Stay in bounds: beyond `reach` from `home`, a = -homeRate (x - home)(1 - reach / |x - home|)
+  // turns a boid back (homeRate 0: none).
+  Eigen::Vector3d home = Eigen::Vector3d::Zero();
+  double reach = 0;     // length
+  double homeRate = 0;  // 1/s^2
 };
 
 class BoidsForce : public Force {

@@ -5,12 +5,21 @@
 
 namespace opensim::sim {
 
+HardSpheres::HardSpheres(double radius, double restitution)
+    : radius_(radius), restitution_(restitution) {
+  if (!(radius > 0) || !std::isfinite(radius))
+    throw std::invalid_argument("HardSpheres: radius must be finite and > 0");
+  if (!(restitution >= 0 && restitution <= 1))
+    throw std::invalid_argument("HardSpheres: restitution must be in [0, 1]");
+}
+
 GasBox::GasBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double radius)
-    : lo_(lo), hi_(hi), radius_(radius) {
+    : lo_(lo), hi_(hi) {
   if (!lo.allFinite() || !hi.allFinite() || !((hi - lo).array() > 0).all())
     throw std::invalid_argument("GasBox: need finite corners with hi > lo on every axis");
   if (!(radius >= 0) || !std::isfinite(radius) || 4 * radius >= (hi - lo).minCoeff())
     throw std::invalid_argument("GasBox: radius must be >= 0 and well below the box size");
+  if (radius > 0) spheres_.emplace(radius);
 }
 
 double GasBox::wallArea() const {
@@ -27,7 +36,7 @@ void GasBox::resetPressure() {
 }
 
 void GasBox::resolve(ParticleSystem& system, double dt) {
-  if (radius_ > 0) collideParticles(system);
+  if (spheres_) spheres_->resolve(system);
   Eigen::Matrix3Xd& x = system.positions();
   Eigen::Matrix3Xd& v = system.velocities();
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
@@ -52,13 +61,11 @@ void GasBox::resolve(ParticleSystem& system, double dt) {
   time_ += dt;
 }
 
-void GasBox::collideParticles(ParticleSystem& system) {
+void HardSpheres::resolve(ParticleSystem& system) {
   const Eigen::Matrix3Xd& x = system.positions();
   Eigen::Matrix3Xd& v = system.velocities();
   const double d = 2 * radius_;
   grid_.build(x, d);
-  // Pairs i < j, touching and approaching: exchange the normal momentum (elastic, equal or
-  // unequal masses). In index order, each pair once: the same result on every run.
   for (Eigen::Index i = 0; i < x.cols(); ++i) {
     grid_.forEachNear(x.col(i), d, [&](int j, double d2) {
       if (j <= i || d2 == 0) return;
@@ -69,7 +76,7 @@ void GasBox::collideParticles(ParticleSystem& system) {
       const double wi = system.blockedFlags()[size_t(i)] ? 0 : 1 / mi;
       const double wj = system.blockedFlags()[size_t(j)] ? 0 : 1 / mj;
       if (wi + wj == 0) return;
-      const double jn = 2 * approach / (wi + wj);  // the impulse along n
+      const double jn = (1 + restitution_) * approach / (wi + wj);  // the impulse along n
       v.col(i) -= jn * wi * n;
       v.col(j) += jn * wj * n;
       ++contacts_;

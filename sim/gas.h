@@ -7,11 +7,30 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "sim/neighbour_grid.h"
 #include "sim/particle_system.h"
 
 namespace opensim::sim {
+
+// Particles as hard spheres of `radius`: after a step, every touching pair that is still
+// approaching exchanges normal momentum, v_i -= (1 + e) j w_i n, with the restitution e in
+// [0, 1] (1: elastic, energy kept). Pairs are found with a NeighbourGrid, in index order,
+// each pair once: the same result on every run. Blocked particles are immovable.
+class HardSpheres {
+ public:
+  // Throws std::invalid_argument unless radius > 0 and restitution in [0, 1].
+  explicit HardSpheres(double radius, double restitution = 1);
+  void resolve(ParticleSystem& system);
+  double radius() const { return radius_; }
+  long long contacts() const { return contacts_; }  // collisions resolved so far
+
+ private:
+  double radius_, restitution_;
+  long long contacts_ = 0;
+  NeighbourGrid grid_;
+};
 
 class GasBox {
  public:
@@ -25,16 +44,12 @@ class GasBox {
   double wallArea() const;
   double pressure() const;  // since construction or resetPressure()
   void resetPressure();
-  long long contacts() const { return contacts_; }  // elastic collisions resolved so far
+  long long contacts() const { return spheres_ ? spheres_->contacts() : 0; }
 
  private:
-  void collideParticles(ParticleSystem& system);
-
   Eigen::Vector3d lo_, hi_;
-  double radius_;
   double impulse_ = 0, time_ = 0;
-  long long contacts_ = 0;
-  NeighbourGrid grid_;
+  std::optional<HardSpheres> spheres_;  // radius > 0
 };
 
 // The temperature of the gas as k T = m <|v|^2> / 3 (equipartition, 3 degrees of freedom),

@@ -89,6 +89,13 @@ void Simulation::step(double dt) {
   lastContacts_.clear();
   lastCollisions_ = colliders_.apply(system_, xBefore_, vBefore_, dt,
                                      facts(solver_.method()).endVelocityWeight, &lastContacts_);
+  try {
+    for (const auto& hook : afterStep_) hook(system_, dt);
+  } catch (...) {
+    system_.positions() = xBefore_;
+    system_.velocities() = vBefore_;
+    throw;
+  }
   const double t = system_.time();
   const int bad = firstNonFiniteFreeParticle(system_, xBefore_, vBefore_);
   if (bad >= 0) {

@@ -1,6 +1,6 @@
 // A scene's simulation: a particle system, its forces, an integrator and colliders. One
-// step = integrate (forces re-evaluated at every stage), collide, advance time, then
-// check the state is finite. Reads like the thesis's listings:
+// step = integrate (forces re-evaluated at every stage), collide, the after-step hooks, advance
+// time, then check the state is finite. Reads like the thesis's listings:
 //   Simulation sim(Integrator::RK4);
 //   sim.particles().add({-10, 0, 0});   ...
 //   sim.forces().add<PairwiseCoulomb>(200.0);
@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -46,6 +47,11 @@ class Simulation {
   ColliderList& colliders() { return colliders_; }
   const ColliderList& colliders() const { return colliders_; }
 
+  // Something applied to the state after each step's colliders, in the order added, e.g.
+  // contacts between particles (sim/gas.h's HardSpheres): called with the system and dt.
+  using AfterStep = std::function<void(ParticleSystem&, double)>;
+  void addAfterStep(AfterStep hook) { afterStep_.push_back(std::move(hook)); }
+
   Integrator integrator() const { return solver_.method(); }
   void setIntegrator(Integrator method) { solver_.setMethod(method); }
   // The solver: Dopri5's tolerances and adaptivity, and the step statistics.
@@ -82,6 +88,7 @@ class Simulation {
   Eigen::Matrix3Xd xBefore_, vBefore_;
   int lastCollisions_ = 0;
   std::vector<Contact> lastContacts_;
+  std::vector<AfterStep> afterStep_;
   long long steps_ = 0;
   int validatedSize_ = -1;
   int validatedForces_ = -1;

@@ -2,10 +2,14 @@
 //  1. loading scenes/rope.toml (read, validate, build) against rendering its first second
 //     (30 frames, 1280x720, 4 samples, as `opensim render rope` does);
 //  2. stepping each converted scene against its thesis listing built in C++ (the calls of the
-//     C++ demo it replaced), in interleaved rounds, frames per second of each and their ratio.
+//     C++ demo it replaced), in interleaved rounds, frames per second of each and their ratio;
+//  3. the new effects' loading against their first second rendered (as 1.), and the flock
+//     scene's step at 1k, 10k and 100k birds at one density: time per bird against 1k's
+//     (1.00x = linear in n).
 // Usage: opensim_scene_bench [rounds]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -102,6 +106,45 @@ int main(int argc, char** argv) {
         "%s stepping: scene %.0f frames/s, C++ listing %.0f frames/s: scene/listing "
         "time = %.3f (must be within 1.05; best of %d interleaved rounds)\n",
         c.name, kFrames / sceneBest, kFrames / listingBest, sceneBest / listingBest, rounds);
+  }
+
+  // 3. The new effects: loading against the first second, then the flock's scaling.
+  for (const char* name : {"gases", "flock", "smoke"}) {
+    const od::DemoInfo& info = od::findDemo(name);
+    double effectLoad = 1e30, effectSecond = 1e30;
+    for (int k = 0; k < 5; ++k) {
+      const auto t = Clock::now();
+      auto demo = info.make({}, assets);
+      effectLoad = std::min(effectLoad, seconds(t));
+    }
+    const od::Overlays none = od::Overlays::parse(info.defaultOverlays);
+    od::DrawContext effectDraw{renderer, none, assets, 1280, 720};
+    od::FrameSource source(info, info.make({}, assets), 30);
+    const auto t = Clock::now();
+    for (int f = 0; f < 30; ++f) source.render(f, effectDraw);
+    effectSecond = seconds(t);
+    std::printf("%s: load %.3f ms, first second rendered %.1f ms: load = %.2f %% of it\n", name,
+                effectLoad * 1e3, effectSecond * 1e3, 100 * effectLoad / effectSecond);
+  }
+  // The ball the birds start in (radius 0.6 reach) grows as n^(1/3): the same density, so
+  // the same number of neighbours a bird, at every size.
+  const od::DemoInfo& flock = od::findDemo("flock");
+  double perBird1k = 0;
+  for (int n : {1000, 10000, 100000}) {
+    char reach[32];
+    std::snprintf(reach, sizeof reach, "reach=%.6g", 14 * std::cbrt(n / 2000.0));
+    auto demo = flock.make({"boids=" + std::to_string(n), reach}, assets);
+    demo->step(1.0 / 30);  // warm the grid's and the task pool's buffers
+    double best = 1e30;
+    for (int r = 0; r < rounds; ++r) {
+      const auto t = Clock::now();
+      for (int f = 0; f < 3; ++f) demo->step(1.0 / 30);
+      best = std::min(best, seconds(t) / 3);
+    }
+    const double perBird = best / n;
+    if (n == 1000) perBird1k = perBird;
+    std::printf("flock %6d birds: %8.3f ms a step, %6.3f us a bird: %.2fx the 1k cost a bird\n", n,
+                best * 1e3, perBird * 1e6, perBird / perBird1k);
   }
   return 0;
 }

@@ -81,5 +81,23 @@ TEST(Gas, RefusesABadBox) {
   EXPECT_THROW(GasBox({0, 0, 0}, {1, 1, 1}, -0.1), std::invalid_argument);
 }
 
+TEST(HardSpheres, AHeadOnCollisionKeepsMomentumAndReversesTheApproachTimesRestitution) {
+  for (double e : {1.0, 0.5, 0.0}) {
+    ParticleSystem ps;
+    ps.add({0, 0, 0}, {2, 0, 0}, 1.0);
+    ps.add({0.15, 0, 0}, {-1, 0, 0}, 3.0);  // touching (radius 0.1) and approaching
+    HardSpheres spheres(0.1, e);
+    spheres.resolve(ps);
+    EXPECT_EQ(spheres.contacts(), 1);
+    const double momentum = 1.0 * ps.velocity(0).x() + 3.0 * ps.velocity(1).x();
+    EXPECT_NEAR(momentum, 2 - 3, 1e-12);
+    EXPECT_NEAR(ps.velocity(1).x() - ps.velocity(0).x(), e * 3, 1e-12);  // approach was 3
+    spheres.resolve(ps);  // now separating (or at rest together): no second contact
+    EXPECT_EQ(spheres.contacts(), 1);
+  }
+  EXPECT_THROW(HardSpheres(0.1, 1.5), std::invalid_argument);
+  EXPECT_THROW(HardSpheres(0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace opensim::sim

@@ -126,6 +126,24 @@ TEST(Simulation, ABlowUpNamesTheFirstFreeParticleNotAPinnedOne) {
   }
 }
 
+TEST(Simulation, AfterStepHooksRunAfterTheCollidersAndAThrowKeepsTheState) {
+  Simulation sim(Integrator::Euler);
+  sim.particles().add({0, 1, 0}, {0, -30, 0});
+  sim.colliders().add<PlaneCollider>(Plane({0, 1, 0}, 0.0), 1.0);
+  std::vector<double> seen;
+  sim.addAfterStep([&](ParticleSystem& ps, double dt) {
+    seen.push_back(ps.position(0).y());  // already bounced: above the plane
+    EXPECT_DOUBLE_EQ(dt, 0.1);
+  });
+  sim.step(0.1);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_GE(seen[0], 0.0);
+  sim.addAfterStep([](ParticleSystem&, double) { throw std::runtime_error("hook"); });
+  const std::uint64_t before = sim.stateHash();
+  EXPECT_THROW(sim.step(0.1), std::runtime_error);
+  EXPECT_EQ(sim.stateHash(), before);
+}
+
 TEST(Simulation, StateHashIsFnv1aAndRunsAreDeterministic) {
   EXPECT_EQ(fnv1a("a", 1), 0xaf63dc4c8601ec8cULL);  // the published FNV-1a 64 test vector
   EXPECT_EQ(fnv1a("", 0), 0xcbf29ce484222325ULL);
