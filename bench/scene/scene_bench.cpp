@@ -126,13 +126,13 @@ int main(int argc, char** argv) {
     std::printf("%s: load %.3f ms, first second rendered %.1f ms: load = %.2f %% of it\n", name,
                 effectLoad * 1e3, effectSecond * 1e3, 100 * effectLoad / effectSecond);
   }
-  // The ball the birds start in (radius 0.6 reach) grows as n^(1/3): the same density, so
+  // The ball the birds start in (radius 0.35 reach) grows as n^(1/3): the same density, so
   // the same number of neighbours a bird, at every size.
   const od::DemoInfo& flock = od::findDemo("flock");
   double perBird1k = 0;
   for (int n : {1000, 10000, 100000}) {
     char reach[32];
-    std::snprintf(reach, sizeof reach, "reach=%.6g", 14 * std::cbrt(n / 2000.0));
+    std::snprintf(reach, sizeof reach, "reach=%.6g", 16 * std::cbrt(n / 2000.0));
     auto demo = flock.make({"boids=" + std::to_string(n), reach}, assets);
     demo->step(1.0 / 30);  // warm the grid's and the task pool's buffers
     double best = 1e30;

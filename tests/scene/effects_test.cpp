@@ -192,7 +192,7 @@ double localAlignment(const sim::ParticleSystem& ps, double sight) {
 }
 
 TEST(Flock, RandomHeadingsAlignWithTheirNeighbours) {
-  auto demo = findDemo("flock").make({"boids=500"}, Assets::locate());
+  auto demo = findDemo("flock").make({"boids=500", "sets.birds.angle=180"}, Assets::locate());
   const double sight = 2.5;
   EXPECT_LT(localAlignment(demo->simulation().particles(), sight), 0.3);  // random headings
   for (int frame = 0; frame < 240; ++frame) demo->step(1.0 / 30);
