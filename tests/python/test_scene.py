@@ -131,7 +131,7 @@ def test_ctrl_c_stops_a_long_step_and_the_scene_stays_usable():
 
 def test_the_builtin_table():
     names = opensim.demos()
-    assert names[0] == "charges" and "rope" in names and len(names) == 10
+    assert names[0] == "charges" and "rope" in names and len(names) == 14
     info = opensim.demo_info("rope")
     assert info["section"] == "5.1.3"
     assert any(p["key"] == "ks" for p in info["params"])
