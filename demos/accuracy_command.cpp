@@ -1,4 +1,4 @@
-#include "demos/accuracy_command.h"
+#include "app/accuracy_command.h"
 
 #include <CLI/CLI.hpp>
 #include <exception>

@@ -1,4 +1,4 @@
-#include "demos/catalogue.h"
+#include "app/catalogue.h"
 
 #include <sqlite3.h>
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "demos/run_record.h"
+#include "app/run_record.h"
 
 struct sqlite3;
 

@@ -1,4 +1,4 @@
-#include "demos/compare_command.h"
+#include "app/compare_command.h"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <system_error>
 
-#include "demos/cli_numbers.h"
-#include "render/image/compare_folders.h"
-#include "render/image/report.h"
+#include "app/cli_numbers.h"
+#include "image/compare_folders.h"
+#include "image/report.h"
 
 namespace opensim::demos {
 

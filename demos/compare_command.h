@@ -1,4 +1,4 @@
-// `opensim compare EXPECTED ACTUAL`: the image comparison of render/image/compare.h as a
+// `opensim compare EXPECTED ACTUAL`: the image comparison of image/compare.h as a
 // command, for two image files or two folders of them (paired by relative path).
 // Exit 0 when they match, 1 when they differ, 2 on error (missing file, not an image,
 // different sizes, bad option), each error said on stderr naming the file.
@@ -8,7 +8,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "render/image/compare.h"
+#include "image/compare.h"
 
 namespace CLI {
 class App;

@@ -1,4 +1,4 @@
-#include "demos/export.h"
+#include "app/export.h"
 
 #include <unistd.h>
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "demos/demo.h"
-#include "render/image/image.h"
+#include "image/image.h"
 
 namespace opensim::demos {
 

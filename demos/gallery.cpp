@@ -1,4 +1,4 @@
-#include "demos/gallery.h"
+#include "app/gallery.h"
 
 #include <cmark-gfm/cmark-gfm-extension_api.h>  // includes cmark-gfm.h
 #include <unistd.h>
@@ -11,11 +11,11 @@
 #include <regex>
 #include <sstream>
 
+#include "app/catalogue.h"
+#include "app/run_record.h"
 #include "base/output_file.h"
-#include "demos/catalogue.h"
 #include "demos/demo.h"
-#include "demos/run_record.h"
-#include "render/image/report.h"
+#include "image/report.h"
 
 extern "C" void cmark_gfm_core_extensions_ensure_registered(void);  // libcmark-gfm-extensions
 

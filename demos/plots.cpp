@@ -1,4 +1,4 @@
-#include "demos/plots.h"
+#include "app/plots.h"
 
 #include <cstdio>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "demos/progress.h"
+#include "app/progress.h"
 
 #include <unistd.h>
 

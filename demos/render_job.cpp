@@ -1,20 +1,20 @@
-#include "demos/render_job.h"
+#include "app/render_job.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
 
+#include "app/catalogue.h"
+#include "app/export.h"
+#include "app/plots.h"
+#include "app/progress.h"
+#include "app/run_record.h"
 #include "base/output_file.h"
-#include "demos/catalogue.h"
-#include "demos/export.h"
 #include "demos/frame_source.h"
-#include "demos/plots.h"
-#include "demos/progress.h"
-#include "demos/run_record.h"
+#include "image/image.h"
+#include "image/png_text.h"
 #include "render/context.h"
-#include "render/image/image.h"
-#include "render/image/png_text.h"
 #include "render/interrupt.h"
 #include "render/mp4_writer.h"
 #include "render/renderer.h"

@@ -23,8 +23,8 @@ struct RenderOptions {
   std::optional<std::vector<double>> stillTimes;  // default: the demo's own
   bool everyFrame = false;                        // a PNG for every frame
   bool video = true;
-  std::string exportFormat;                        // --export: "", csv or ply (demos/export.h)
-  std::string plots;                               // --plot: e.g. "energy" (demos/plots.h)
+  std::string exportFormat;                        // --export: "", csv or ply (app/export.h)
+  std::string plots;                               // --plot: e.g. "energy" (app/plots.h)
   std::filesystem::path shaders;                   // default: located like the assets
   render::GlBackend gl = render::GlBackend::Auto;  // --gl
 };

@@ -1,4 +1,4 @@
-#include "demos/run_record.h"
+#include "app/run_record.h"
 
 #include <fcntl.h>
 #include <unistd.h>

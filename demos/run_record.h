@@ -1,7 +1,7 @@
 // The record of one `opensim render` run: what was simulated with which parameters, by which
 // program, how long it took, the final state's hash and the files written. Written as run.json
 // beside the video; the same parameters go into the PNGs (tEXt) and the MP4 (comment), and the
-// catalogue (demos/catalogue.h) stores it. Also the run's folder, which never collides.
+// catalogue (app/catalogue.h) stores it. Also the run's folder, which never collides.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "demos/render_job.h"
+#include "app/render_job.h"
 
 namespace opensim::demos {
 

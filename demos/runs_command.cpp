@@ -1,4 +1,4 @@
-#include "demos/runs_command.h"
+#include "app/runs_command.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "demos/catalogue.h"
+#include "app/catalogue.h"
 
 namespace opensim::demos {
 namespace {

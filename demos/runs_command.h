@@ -1,5 +1,5 @@
 // `opensim runs [--out ROOT] [--where EXPR] [--sql "SELECT ..."] [--json]`: lists and queries
-// the catalogue of runs (demos/catalogue.h) in ROOT/runs.sqlite.
+// the catalogue of runs (app/catalogue.h) in ROOT/runs.sqlite.
 #pragma once
 
 #include <functional>

@@ -1,4 +1,4 @@
-#include "demos/scene_commands.h"
+#include "app/scene_commands.h"
 
 #include <unistd.h>
 

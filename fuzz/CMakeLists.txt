@@ -15,7 +15,7 @@ endfunction()
 opensim_add_fuzzer(fuzz_png_reader png_reader_fuzz.cpp)
 target_link_libraries(fuzz_png_reader PRIVATE opensim::image)
 
-opensim_add_fuzzer(fuzz_compare compare_fuzz.cpp ${PROJECT_SOURCE_DIR}/demos/compare_command.cpp)
+opensim_add_fuzzer(fuzz_compare compare_fuzz.cpp ${PROJECT_SOURCE_DIR}/app/compare_command.cpp)
 target_link_libraries(fuzz_compare PRIVATE opensim::image CLI11::CLI11)
 
 opensim_add_fuzzer(fuzz_mesh mesh_fuzz.cpp)

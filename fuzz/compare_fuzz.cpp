@@ -1,4 +1,4 @@
-// `opensim compare` (demos/compare_command.cpp, render/image/compare*): the option parsing,
+// `opensim compare` (app/compare_command.cpp, image/compare*): the option parsing,
 // validation and the comparison of two images, through the command as a user calls it.
 // Input: line 1 = options (split at spaces, after "compare expected.png actual.png"), the
 // rest = the expected PNG, then optionally "\n--actual--\n" and the actual PNG (else the
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "demos/compare_command.h"
+#include "app/compare_command.h"
 #include "fuzz/fuzz_input.h"
 
 namespace {

@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "fuzz/fuzz_input.h"
-#include "render/image/image.h"
+#include "image/image.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = opensim::fuzz::writeInput("input.png", opensim::fuzz::asText(data, size));

@@ -45,7 +45,7 @@ function(opensim_position_independent target)
     endforeach()
   endforeach()
 endfunction()
-opensim_position_independent(opensim_demos)
+opensim_position_independent(opensim_app)
 
 pybind11_add_module(opensim_python MODULE NO_EXTRAS
   module.cpp
@@ -59,7 +59,7 @@ pybind11_add_module(opensim_python MODULE NO_EXTRAS
 set_target_properties(opensim_python PROPERTIES
   OUTPUT_NAME _opensim
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/opensim)
-target_link_libraries(opensim_python PRIVATE opensim::demos opensim_warnings)
+target_link_libraries(opensim_python PRIVATE opensim::app opensim_warnings)
 # Calls inside the module bind to its own functions (no PLT indirection, as in the program),
 # and its C++ symbols cannot clash with another extension's.
 target_link_options(opensim_python PRIVATE -Wl,-Bsymbolic)

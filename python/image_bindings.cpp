@@ -1,12 +1,12 @@
-// Images (render/image/image.h) and their comparison (render/image/compare.h).
+// Images (image/image.h) and their comparison (image/compare.h).
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include <cstring>
 
+#include "image/compare.h"
 #include "python/bindings.h"
-#include "render/image/compare.h"
 
 namespace opensim::python {
 

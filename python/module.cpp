@@ -1,9 +1,9 @@
 // The opensim Python module: exceptions keep the C++ message (ParamError is a ValueError),
 // and long loops check for Ctrl-C between frames.
 #include "demos/params.h"
+#include "image/compare.h"
 #include "python/bindings.h"
 #include "render/error.h"
-#include "render/image/compare.h"
 #include "sim/simulation.h"
 
 namespace py = pybind11;

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "app/render_job.h"
 #include "demos/error_measures.h"
-#include "demos/render_job.h"
 #include "python/bindings.h"
 #include "python/python_scene.h"
 #include "render/context.h"

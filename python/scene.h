@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "demos/frame_source.h"
-#include "render/image/image.h"
+#include "image/image.h"
 #include "sim/simulation.h"
 
 namespace opensim::python {

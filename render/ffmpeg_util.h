@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "render/image/image.h"
+#include "image/image.h"
 #include "render/mp4_writer.h"
 
 struct AVCodecContext;

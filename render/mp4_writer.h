@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
+#include "image/image.h"
 #include "render/error.h"
-#include "render/image/image.h"
 
 namespace opensim::render {
 

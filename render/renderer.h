@@ -11,10 +11,10 @@
 #include <string_view>
 #include <vector>
 
+#include "image/image.h"
 #include "render/camera.h"
 #include "render/context.h"
 #include "render/error.h"
-#include "render/image/image.h"
 #include "render/texture.h"
 
 namespace opensim::render {

@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
+#include "image/image.h"
 #include "render/error.h"
-#include "render/image/image.h"
 
 namespace opensim::render {
 

@@ -11,8 +11,8 @@ packages=(
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libassimp-dev                                   # meshes
   libcli11-dev                                    # the opensim program
-  nlohmann-json3-dev                              # run.json records (demos/run_record.cpp)
-  libsqlite3-dev                                  # the catalogue of runs (demos/catalogue.cpp)
+  nlohmann-json3-dev                              # run.json records (app/run_record.cpp)
+  libsqlite3-dev                                  # the catalogue of runs (app/catalogue.cpp)
   libcmark-gfm-dev libjs-katex                    # the gallery page's notes and equations
   chromium                                        # the gallery page's browser test
   libgtest-dev libgmock-dev libbenchmark-dev      # tests/, bench/

@@ -8,4 +8,4 @@ out="${1:-renders}"
 scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release --parallel "$(nproc)"
-build/release/demos/opensim render all --out "$out" "$@"
+build/release/app/opensim render all --out "$out" "$@"

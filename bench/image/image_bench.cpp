@@ -16,7 +16,7 @@
 #include <string>
 #include <thread>
 
-#include "render/image/compare.h"
+#include "image/compare.h"
 #include "tests/image/test_images.h"
 
 namespace {

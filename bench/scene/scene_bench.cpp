@@ -13,9 +13,9 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "app/render_job.h"
 #include "demos/demo.h"
 #include "demos/frame_source.h"
-#include "demos/render_job.h"
 #include "render/context.h"
 #include "render/renderer.h"
 #include "sim/forces.h"

@@ -1,4 +1,4 @@
-#include "render/image/compare.h"
+#include "image/compare.h"
 
 #include <algorithm>
 #include <bit>
@@ -9,10 +9,10 @@
 #include <cstring>
 #include <sstream>
 
-#include "render/image/compare_fastmath.h"
-#include "render/image/compare_pixels.h"
-#include "render/image/flip.h"
-#include "render/image/ssim.h"
+#include "image/compare_fastmath.h"
+#include "image/compare_pixels.h"
+#include "image/flip.h"
+#include "image/ssim.h"
 
 namespace opensim::image {
 

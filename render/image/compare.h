@@ -34,8 +34,8 @@
 #include <string>
 #include <vector>
 
-#include "render/image/flip.h"
-#include "render/image/image.h"
+#include "image/flip.h"
+#include "image/image.h"
 
 namespace opensim::image {
 

@@ -1,7 +1,7 @@
 // Golden images with alternates: name.png, name.1.png, name.2.png, ...
 #include <system_error>
 
-#include "render/image/compare.h"
+#include "image/compare.h"
 
 namespace opensim::image {
 

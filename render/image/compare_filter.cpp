@@ -1,9 +1,9 @@
-#include "render/image/compare_filter.h"
+#include "image/compare_filter.h"
 
 #include <array>
 #include <cstring>
 
-#include "render/image/compare_fastmath.h"
+#include "image/compare_fastmath.h"
 
 namespace opensim::image::detail {
 

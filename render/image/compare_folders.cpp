@@ -1,4 +1,4 @@
-#include "render/image/compare_folders.h"
+#include "image/compare_folders.h"
 
 #include <algorithm>
 #include <cctype>

@@ -3,9 +3,9 @@
 #include <array>
 #include <cmath>
 
-#include "render/image/compare.h"
-#include "render/image/compare_pixels.h"
-#include "render/image/ssim.h"
+#include "image/compare.h"
+#include "image/compare_pixels.h"
+#include "image/ssim.h"
 
 namespace opensim::image {
 

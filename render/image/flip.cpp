@@ -1,4 +1,4 @@
-#include "render/image/flip.h"
+#include "image/flip.h"
 
 #include <algorithm>
 #include <array>
@@ -11,9 +11,9 @@
 #include <thread>
 #include <vector>
 
-#include "render/image/compare_fastmath.h"
-#include "render/image/compare_filter.h"
-#include "render/image/compare_pixels.h"
+#include "image/compare_fastmath.h"
+#include "image/compare_filter.h"
+#include "image/compare_pixels.h"
 
 namespace opensim::image {
 

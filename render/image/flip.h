@@ -14,7 +14,7 @@
 #include <numbers>
 #include <vector>
 
-#include "render/image/image.h"
+#include "image/image.h"
 
 namespace opensim::image {
 

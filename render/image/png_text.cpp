@@ -1,4 +1,4 @@
-#include "render/image/png_text.h"
+#include "image/png_text.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "render/image/report.h"
+#include "image/report.h"
 
 #include <sstream>
 #include <system_error>

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "render/image/compare.h"
+#include "image/compare.h"
 
 namespace opensim::image {
 

@@ -1,4 +1,4 @@
-#include "render/image/ssim.h"
+#include "image/ssim.h"
 
 #include <algorithm>
 #include <array>
@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/image/compare_fastmath.h"
-#include "render/image/compare_filter.h"
-#include "render/image/compare_pixels.h"
+#include "image/compare_fastmath.h"
+#include "image/compare_filter.h"
+#include "image/compare_pixels.h"
 
 namespace opensim::image {
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "render/image/image.h"
+#include "image/image.h"
 
 namespace {
 

@@ -18,7 +18,7 @@
 #include <sstream>
 #include <thread>
 
-#include "render/image/image.h"
+#include "image/image.h"
 #include "tests/battery/child_process.h"
 #include "tests/render/video_decode.h"
 

@@ -14,7 +14,7 @@ add_executable(opensim_golden_tests
   image_mutations.cpp
   state_hash_test.cpp
 )
-target_link_libraries(opensim_golden_tests PRIVATE opensim::demos GTest::gtest opensim_warnings)
+target_link_libraries(opensim_golden_tests PRIVATE opensim::app GTest::gtest opensim_warnings)
 target_compile_definitions(opensim_golden_tests PRIVATE
   OPENSIM_GOLDEN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   OPENSIM_GOLDEN_FAILURES_DIR="${CMAKE_CURRENT_BINARY_DIR}/golden-failures")

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <regex>
 
-#include "render/image/report.h"
+#include "image/report.h"
 #include "tests/golden/golden_env.h"
 
 namespace opensim::golden {

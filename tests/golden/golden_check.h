@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "render/image/compare.h"
+#include "image/compare.h"
 #include "tests/golden/golden_stills.h"
 
 namespace opensim::golden {

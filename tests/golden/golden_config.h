@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "render/image/compare.h"
+#include "image/compare.h"
 
 namespace opensim::golden {
 

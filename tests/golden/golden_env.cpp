@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "demos/render_job.h"
+#include "app/render_job.h"
 
 #ifndef OPENSIM_GOLDEN_SOURCE_DIR
 #error "OPENSIM_GOLDEN_SOURCE_DIR must name tests/golden in the source tree"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "demos/demo.h"
-#include "render/image/image.h"
+#include "image/image.h"
 #include "tests/golden/golden_config.h"
 
 namespace opensim::golden {

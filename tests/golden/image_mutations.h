@@ -4,7 +4,7 @@
 // there is a change of what the demo draws, not of the title text.
 #pragma once
 
-#include "render/image/image.h"
+#include "image/image.h"
 
 namespace opensim::golden {
 

@@ -6,9 +6,9 @@ if(NOT OPENSIM_IDIFF)
 endif()
 
 # The compare command, built here for the tests and the standalone tool; the opensim
-# program compiles the same source into opensim::demos.
+# program compiles the same source into opensim::app.
 find_package(CLI11 REQUIRED)
-add_library(opensim_compare_command STATIC ${PROJECT_SOURCE_DIR}/demos/compare_command.cpp)
+add_library(opensim_compare_command STATIC ${PROJECT_SOURCE_DIR}/app/compare_command.cpp)
 target_link_libraries(opensim_compare_command PUBLIC opensim::image CLI11::CLI11
                       PRIVATE opensim_warnings)
 

@@ -1,5 +1,5 @@
 // `opensim compare`: exit codes, messages, outputs, and the command line.
-#include "demos/compare_command.h"
+#include "app/compare_command.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>

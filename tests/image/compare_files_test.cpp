@@ -5,9 +5,9 @@
 #include <fstream>
 #include <iterator>
 
-#include "render/image/compare.h"
-#include "render/image/compare_folders.h"
-#include "render/image/report.h"
+#include "image/compare.h"
+#include "image/compare_folders.h"
+#include "image/report.h"
 #include "temp_dir.h"
 #include "test_images.h"
 

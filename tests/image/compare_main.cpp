@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "demos/compare_command.h"
+#include "app/compare_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"opensim_compare: compare two images or two folders of images"};

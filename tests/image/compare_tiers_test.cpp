@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "render/image/compare.h"
+#include "image/compare.h"
 #include "test_images.h"
 
 namespace opensim::image {

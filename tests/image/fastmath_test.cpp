@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "render/image/compare_fastmath.h"
+#include "image/compare_fastmath.h"
 
 namespace opensim::image::detail {
 namespace {

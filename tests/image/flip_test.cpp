@@ -1,5 +1,5 @@
 // FLIP: the fast streaming implementation against the paper's formulas.
-#include "render/image/flip.h"
+#include "image/flip.h"
 
 #include <gtest/gtest.h>
 

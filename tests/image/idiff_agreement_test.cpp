@@ -11,7 +11,7 @@
 #include <tuple>
 #include <vector>
 
-#include "render/image/compare.h"
+#include "image/compare.h"
 #include "temp_dir.h"
 #include "test_images.h"
 

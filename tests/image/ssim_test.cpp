@@ -1,5 +1,5 @@
 // SSIM: the streaming implementation against the formula evaluated directly.
-#include "render/image/ssim.h"
+#include "image/ssim.h"
 
 #include <gtest/gtest.h>
 

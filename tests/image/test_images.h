@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <random>
 
-#include "render/image/image.h"
+#include "image/image.h"
 
 namespace opensim::image::testing {
 

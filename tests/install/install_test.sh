@@ -30,7 +30,7 @@ install)
   rm -rf "$prefix"
   cmake --install "$build" --prefix "$prefix"
   for f in include/opensim/sim/particle_system.h include/opensim/version.h \
-           include/opensim/render/image/image.h lib/cmake/OpenSIM/OpenSIMConfig.cmake \
+           include/opensim/image/image.h lib/cmake/OpenSIM/OpenSIMConfig.cmake \
            lib/cmake/OpenSIM/OpenSIMConfigVersion.cmake lib/pkgconfig/opensim-sim.pc \
            bin/opensim share/opensim/shaders/mesh.vert share/opensim/assets/meshes; do
     [ -e "$prefix/$f" ] || fail "cmake --install did not install $f"

@@ -3,7 +3,7 @@ pkg_check_modules(PROGRAM_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavformat libav
 add_executable(opensim_program_tests
   program_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/render/video_decode.cpp)
-target_link_libraries(opensim_program_tests PRIVATE opensim::demos PkgConfig::PROGRAM_TEST_FFMPEG
+target_link_libraries(opensim_program_tests PRIVATE opensim::app PkgConfig::PROGRAM_TEST_FFMPEG
                       GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_program_tests PRIVATE OPENSIM_PROGRAM="$<TARGET_FILE:opensim>")
 add_dependencies(opensim_program_tests opensim)

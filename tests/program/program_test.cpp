@@ -11,7 +11,7 @@
 #include <string>
 
 #include "demos/demo.h"
-#include "render/image/image.h"
+#include "image/image.h"
 #include "sim/integrator.h"
 #include "tests/program/program_run.h"
 #include "tests/render/video_decode.h"

@@ -32,7 +32,7 @@ if(TARGET opensim_demos)
     ${PROJECT_SOURCE_DIR}/tests/golden/golden_config.cpp
     ${PROJECT_SOURCE_DIR}/tests/golden/golden_env.cpp
     ${PROJECT_SOURCE_DIR}/tests/golden/golden_stills.cpp)
-  target_link_libraries(opensim_backend_tests PRIVATE opensim::demos GTest::gtest_main
+  target_link_libraries(opensim_backend_tests PRIVATE opensim::app GTest::gtest_main
                         opensim_warnings)
   target_compile_definitions(opensim_backend_tests PRIVATE
     OPENSIM_GOLDEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tests/golden"

@@ -5,8 +5,8 @@
 
 #include <set>
 
+#include "app/render_job.h"
 #include "demos/frame_source.h"
-#include "demos/render_job.h"
 #include "render/context.h"
 #include "render/renderer.h"
 #include "tests/golden/golden_env.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "render/image/image.h"
+#include "image/image.h"
 
 namespace opensim::render::testing {
 

@@ -4,7 +4,7 @@ add_executable(opensim_teaching_tests ${teaching_test_sources} devtools_pipe.cpp
 find_package(ZLIB REQUIRED)  # an independent CRC for the PNG chunks
 pkg_check_modules(TEACHING_TEST_FFMPEG REQUIRED IMPORTED_TARGET libavformat libavutil)
 pkg_check_modules(TEACHING_ASSIMP REQUIRED IMPORTED_TARGET assimp)  # reads the exported PLYs back
-target_link_libraries(opensim_teaching_tests PRIVATE opensim::demos ZLIB::ZLIB PkgConfig::TEACHING_ASSIMP
+target_link_libraries(opensim_teaching_tests PRIVATE opensim::app ZLIB::ZLIB PkgConfig::TEACHING_ASSIMP
                       PkgConfig::TEACHING_TEST_FFMPEG GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_teaching_tests PRIVATE
   OPENSIM_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"

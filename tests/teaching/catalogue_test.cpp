@@ -1,6 +1,6 @@
 // The catalogue of runs: every render adds its row, also when several run at once into one
 // root, and `opensim runs` lists and queries them.
-#include "demos/catalogue.h"
+#include "app/catalogue.h"
 
 #include <gtest/gtest.h>
 

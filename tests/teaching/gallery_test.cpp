@@ -2,7 +2,7 @@
 // (by file://, so relative links are what is tested), every video becomes playable
 // (readyState >= 2), nothing is logged as an error, KaTeX typeset the equations of the notes,
 // and the screenshot is not blank.
-#include "demos/gallery.h"
+#include "app/gallery.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <set>
 #include <thread>
 
-#include "render/image/image.h"
+#include "image/image.h"
 #include "tests/program/program_run.h"
 #include "tests/teaching/devtools_pipe.h"
 

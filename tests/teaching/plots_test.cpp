@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "demos/catalogue.h"
+#include "app/catalogue.h"
 #include "tests/program/program_run.h"
 
 namespace fs = std::filesystem;

@@ -13,8 +13,8 @@ extern "C" {
 #include <libavformat/avformat.h>
 }
 
-#include "demos/run_record.h"
-#include "render/image/png_text.h"
+#include "app/run_record.h"
+#include "image/png_text.h"
 #include "tests/program/program_run.h"
 
 namespace fs = std::filesystem;

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "render/image/image.h"
+#include "image/image.h"
 #include "tools/make_assets/mesh_files.h"
 #include "tools/make_assets/meshes.h"
 #include "tools/make_assets/textures.h"

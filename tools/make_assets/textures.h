@@ -1,7 +1,7 @@
 // The demos' procedural textures. Each function returns the same pixels on every run.
 #pragma once
 
-#include "render/image/image.h"
+#include "image/image.h"
 
 namespace opensim::assets {
 
