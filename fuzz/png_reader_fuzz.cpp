@@ -1,4 +1,4 @@
-// The PNG reader (render/image): any bytes either load as an image of the size stb_image
+// The PNG reader (image/): any bytes either load as an image of the size stb_image
 // reports or raise ImageError naming the file; nothing else (no crash, leak, UB, other throw).
 #include <cstdint>
 #include <cstdlib>
