@@ -42,6 +42,24 @@ ErrorMeasure rmsRadiusFromReference(double tolerance) {
   return m;
 }
 
+double rmsExtent(const Eigen::Matrix3Xd& x) {
+  if (x.cols() == 0) return 0;
+  const Eigen::Vector3d centre = x.rowwise().mean();
+  return std::sqrt((x.colwise() - centre).colwise().squaredNorm().mean());
+}
+
+ErrorMeasure extentAgainstReference(double tolerance) {
+  ErrorMeasure m;
+  m.what = "relative difference of the RMS extent from the reference's";
+  m.tolerance = tolerance;
+  m.atFrame = [](const Demo& run, const Eigen::Matrix3Xd* reference) {
+    const double expected = rmsExtent(*reference);
+    const double got = rmsExtent(run.particles().positions());
+    return expected > 0 ? std::abs(got - expected) / expected : std::abs(got);
+  };
+  return m;
+}
+
 ErrorMeasure deviationFromReference(const std::string& sizeName, double size, double tolerance) {
   char name[128];
   std::snprintf(name, sizeof name, "%s (%g)", sizeName.c_str(), size);

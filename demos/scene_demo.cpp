@@ -54,6 +54,7 @@ std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
 
 ErrorMeasure measureOf(const scene::Scene& s) {
   if (s.accuracy.measure == "rms-radius") return rmsRadiusFromReference(s.accuracy.tolerance);
+  if (s.accuracy.measure == "extent") return extentAgainstReference(s.accuracy.tolerance);
   return deviationFromReference(
       s.accuracy.sizeName,
       [](const Demo& run) { return static_cast<const SceneDemo&>(run).scene().look.size; },

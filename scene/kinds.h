@@ -29,6 +29,12 @@ struct TimedEvent {
   std::function<void(sim::ParticleSystem&)> fire;
 };
 
+// A collider as the generic view draws it: a box's edges, or a mesh's surface.
+struct ColliderShape {
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();  // box
+  std::shared_ptr<sim::Mesh> mesh;                                             // mesh
+};
+
 // The scene being built.
 struct Build {
   sim::Simulation& sim;
@@ -40,6 +46,7 @@ struct Build {
   std::vector<std::function<void(double)>>* animations = nullptr;
   std::vector<TimedEvent>* events = nullptr;
   std::vector<const sim::VectorField*>* fields = nullptr;  // voxel fields (the field overlay)
+  std::vector<ColliderShape>* shapes = nullptr;            // the colliders the generic view draws
   // Keeps `apply(track.at(t))` running when `track` changes with time.
   template <class T, class Apply>
   void animate(const sim::Keyframes<T>& track, Apply apply) const {

@@ -77,6 +77,7 @@ struct Scene {
   std::vector<std::function<void(double)>> animations;  // keyframed values, at a time
   std::vector<TimedEvent> events;                       // by time, in the order written
   std::vector<const sim::VectorField*> fields;          // the voxel fields (overlay)
+  std::vector<ColliderShape> colliderShapes;            // boxes and meshes, for the generic view
   Look look;
   Accuracy accuracy;
 };

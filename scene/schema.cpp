@@ -203,10 +203,12 @@ const std::vector<TableSpec>& tables() {
       {"accuracy",
        "how the scene measures its error (`--tolerance`, `opensim bench demos`)",
        false,
-       {choiceOf("measure", {"deviation", "rms-radius"},
+       {choiceOf("measure", {"deviation", "rms-radius", "extent"},
                  "deviation: max particle distance from a fine RK4 run, divided by look.size; "
                  "rms-radius: the RMS distance from the origin against the fine run's, "
-                 "relatively (a chaotic cloud's size)"),
+                 "relatively (a chaotic cloud's size); extent (chaotic scenes): the relative "
+                 "difference of the RMS distance of the particles from their centroid, run "
+                 "against that fine run"),
         keyOf("size_name", Type::String, "the scene's size", "what look.size is, for reports"),
         number("tolerance", "0.001", 1e-12, 1, "", "the error the default solver keeps")},
        {}},
