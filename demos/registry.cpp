@@ -15,7 +15,6 @@ namespace fs = std::filesystem;
 DemoInfo planetsDemo();         // 5.1.2
 DemoInfo collisionDemo();       // 5.1.4
 DemoInfo waterDemo();           // 5.2.1
-DemoInfo fireballDemo();        // 5.2.2
 DemoInfo explosionDemo();       // 5.2.3
 DemoInfo fireworksDemo();       // 5.2.4
 DemoInfo reconstructionDemo();  // 5.3
