@@ -90,6 +90,10 @@ struct ErrorMeasure {
   std::function<double(const Demo& run, const Eigen::Matrix3Xd* reference)> atFrame;
   bool needsReference = true;
   int referenceSubsteps = 256;  // 4x the finest step the sweep tries
+  // Empty when the default solver is the sweep's pick at `tolerance` (tests/demos/
+  // solver_choice_test.cpp checks it). Otherwise why the default was chosen without the
+  // sweep (its reference runs may cost minutes); the demo's own tests then back the reason.
+  std::string solverReason;
 };
 
 struct DemoInfo {

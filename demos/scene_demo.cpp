@@ -53,12 +53,19 @@ std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
 }
 
 ErrorMeasure measureOf(const scene::Scene& s) {
-  if (s.accuracy.measure == "rms-radius") return rmsRadiusFromReference(s.accuracy.tolerance);
-  if (s.accuracy.measure == "extent") return extentAgainstReference(s.accuracy.tolerance);
-  return deviationFromReference(
-      s.accuracy.sizeName,
-      [](const Demo& run) { return static_cast<const SceneDemo&>(run).scene().look.size; },
-      s.accuracy.tolerance);
+  ErrorMeasure m;
+  if (s.accuracy.measure == "rms-radius") {
+    m = rmsRadiusFromReference(s.accuracy.tolerance);
+  } else if (s.accuracy.measure == "extent") {
+    m = extentAgainstReference(s.accuracy.tolerance);
+  } else {
+    m = deviationFromReference(
+        s.accuracy.sizeName,
+        [](const Demo& run) { return static_cast<const SceneDemo&>(run).scene().look.size; },
+        s.accuracy.tolerance);
+  }
+  m.solverReason = s.solverReason;
+  return m;
 }
 
 }  // namespace

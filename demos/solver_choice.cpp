@@ -133,6 +133,7 @@ SolverChoice chooseSolver(const DemoInfo& info, const Assets& assets, const Choi
   SolverChoice c;
   c.demo = info.name;
   c.measure = info.accuracy.what;
+  c.solverReason = info.accuracy.solverReason;
   c.request = r;
   const int frames = frameCount(r.seconds, r.fps);
   if (frames < 2)
@@ -232,7 +233,8 @@ std::string choicesMarkdown(std::span<const SolverChoice> choices, const std::st
          "error has not fallen 10% in 4 steps (a floor the step does not set). Cost is "
          "force evaluations over the run (implicit Euler adds its Jacobians and CG "
          "iterations). The reference is RK4 at 256 sub-steps a frame unless the demo says "
-         "otherwise. The chosen row is each demo's default; its file cites the row.\n";
+         "otherwise. The chosen row is each demo's default, and its file cites the row, unless "
+         "the demo states why its default was chosen otherwise (then said in its section).\n";
   out << "\n| demo | error measure | tolerance | chosen | error | cost |\n"
       << "|---|---|---:|---|---:|---:|\n";
   for (const auto& c : choices) {
@@ -249,8 +251,10 @@ std::string choicesMarkdown(std::span<const SolverChoice> choices, const std::st
   for (const auto& c : choices) {
     out << "\n## " << c.demo << "\n\n"
         << "Error: " << c.measure << ", tolerance " << c.request.tolerance << ", over "
-        << c.request.seconds << " s.\n\n"
-        << "| row | integrator | sub-steps | dt (s) | error | cost | ms | |\n"
+        << c.request.seconds << " s.\n\n";
+    if (!c.solverReason.empty())
+      out << "Its default solver was not chosen by this sweep: " << c.solverReason << ".\n\n";
+    out << "| row | integrator | sub-steps | dt (s) | error | cost | ms | |\n"
         << "|---|---|---:|---:|---:|---:|---:|---|\n";
     for (size_t i = 0; i < c.trials.size(); ++i) {
       const auto& t = c.trials[i];

@@ -42,6 +42,7 @@ struct ChoiceRequest {
 
 struct SolverChoice {
   std::string demo, measure;
+  std::string solverReason;  // the demo's ErrorMeasure::solverReason: its default is not the pick
   ChoiceRequest request;
   // Method by method (sim::allIntegrators order), coarse to fine. A method stops at the first
   // step that meets the tolerance, before a step that would cost more than the best so far,

@@ -297,6 +297,7 @@ Scene SceneSource::build(sim::Simulation& sim, const fs::path& assets) const {
   scene.integrator = solver.text("integrator");
   scene.dt = solver.number("dt");
   scene.substeps = solver.integer("substeps");
+  scene.solverReason = solver.text("reason");
   solver.finish();
   sim.setIntegrator(sim::parseIntegrator(scene.integrator));
 

@@ -66,6 +66,7 @@ struct Scene {
   double length = 10;
   std::vector<double> stills;
   std::string integrator;
+  std::string solverReason;  // [solver] reason: empty when the sweep chose the solver
   double dt = 1.0 / 30;
   int substeps = 0;  // a frame's solver steps; 0: from dt
   std::vector<SceneParam> params;

@@ -166,7 +166,10 @@ const std::vector<TableSpec>& tables() {
         number("dt", "0.0333333333333333", 1e-6, 1, "s",
                "largest solver step; frames are split into equal steps no larger"),
         integer("substeps", "0", 0, 100000,
-                "solver steps a frame, whatever the frame rate (0: from dt)")},
+                "solver steps a frame, whatever the frame rate (0: from dt)"),
+        keyOf("reason", Type::String, "",
+              "why this solver, when it was not chosen by `opensim bench demos`'s sweep (empty: "
+              "it was, the cheapest that meets [accuracy], and a test checks it)")},
        {}},
       {"look",
        "how the scene is drawn",

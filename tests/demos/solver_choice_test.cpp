@@ -2,12 +2,20 @@
 // integrator and sub-steps in `opensim bench demos`'s sweep that keep the demo's own error
 // under its stated tolerance. Changing a demo's physics, measure or tolerance without
 // re-choosing its default fails here (regenerate with `opensim bench demos`).
+// Covered: every demo whose default came from the sweep (the thesis listings). Not covered: the
+// demos whose default states a reason instead (ErrorMeasure::solverReason, a scene's [solver]
+// reason: gases, flock, smoke, sparks): their sweeps' RK4 references at 256 steps a frame take
+// minutes each, past the CI's budget, so the reason names the test of their own that backs
+// it, and TheDemosLeftOutOfTheSweepSayWhy below keeps that list from growing unseen.
 #include "demos/solver_choice.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
+#include <regex>
+#include <set>
 
 #include "demos/error_measures.h"
 #include "sim/integrator.h"
@@ -45,13 +53,33 @@ TEST_P(DemoSolver, DefaultIsTheCheapestThatMeetsTheStatedTolerance) {
   }
 }
 
-std::vector<std::string> demoNames() {
+// The demos whose default solver the sweep chose.
+std::vector<std::string> sweptDemoNames() {
   std::vector<std::string> names;
-  for (const auto& d : registry()) names.push_back(d.name);
+  for (const auto& d : registry())
+    if (d.accuracy.solverReason.empty()) names.push_back(d.name);
   return names;
 }
-INSTANTIATE_TEST_SUITE_P(EveryDemo, DemoSolver, testing::ValuesIn(demoNames()),
+INSTANTIATE_TEST_SUITE_P(EverySweptDemo, DemoSolver, testing::ValuesIn(sweptDemoNames()),
                          [](const auto& test) { return test.param; });
+
+TEST(SolverChoice, TheDemosLeftOutOfTheSweepSayWhy) {
+  // Leaving the sweep is a choice written here, not a side effect of a scene file; each
+  // reason names the test that backs it, and that test exists.
+  const std::set<std::string> expected = {"flock", "gases", "smoke", "sparks"};
+  std::set<std::string> leftOut;
+  const std::filesystem::path source = std::filesystem::path(OPENSIM_SOURCE_ASSETS).parent_path();
+  for (const auto& d : registry()) {
+    if (d.accuracy.solverReason.empty()) continue;
+    leftOut.insert(d.name);
+    std::smatch test;
+    ASSERT_TRUE(std::regex_search(d.accuracy.solverReason, test, std::regex(R"(tests/\S+\.cpp)")))
+        << d.name << ": " << d.accuracy.solverReason;
+    EXPECT_TRUE(std::filesystem::exists(source / test.str())) << d.name << ": " << test.str();
+  }
+  EXPECT_EQ(leftOut, expected);
+  EXPECT_GE(sweptDemoNames().size(), 10u);  // the thesis demos (chapter 5) stay in the sweep
+}
 
 TEST(SolverChoice, AStricterToleranceNeverCostsLess) {
   const DemoInfo& d = findDemo("rope");
