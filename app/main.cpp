@@ -26,6 +26,7 @@
 #include "opensim/version.h"
 #include "render/context.h"
 #include "render/interrupt.h"
+#include "scene/scene.h"
 
 namespace od = opensim::demos;
 
@@ -405,6 +406,9 @@ int main(int argc, char** argv) {
   render->add_option("--goldens", golden.goldens,
                      "With --golden-stills: the folder of thresholds.txt (default: tests/golden)");
   render->callback([&] {
+    // A scene's named tables by their singular too: `emitter.sparks.rate` is
+    // `emitters.sparks.rate`.
+    for (auto& s : options.settings) s = opensim::scene::canonicalAssignment(s);
     if (goldenStills) {
       golden.out = options.out;
       golden.shaders = options.shaders;

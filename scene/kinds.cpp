@@ -5,7 +5,10 @@
 
 #include "io/mesh_io.h"
 #include "scene/expression_force.h"
+#include "sim/boids.h"
+#include "sim/curl_noise.h"
 #include "sim/forces.h"
+#include "sim/gas.h"
 #include "sim/random.h"
 #include "sim/spring_system.h"
 #include "sim/voxel_grid.h"
@@ -49,6 +52,14 @@ void addSet(Reader& r, Build& b, const std::vector<Eigen::Vector3d>& positions,
   for (int i = 0; i < n; ++i) {
     ps.add(positions[size_t(i)], ownVelocity ? velocities[size_t(i)] : velocity,
            ownMass ? masses[size_t(i)] : mass, ownCharge ? charges[size_t(i)] : charge);
+  }
+  // A random start velocity each, uniform in a ball (the same seed, the same velocities).
+  if (const double speed = r.number("velocity_random"); speed > 0) {
+    sim::Random random(std::uint64_t(r.integer("velocity_seed")));
+    for (int i = first; i < first + n; ++i) {
+      const Eigen::Vector3d base = ps.velocity(i), kick = speed * random.inSphere();
+      ps.setVelocity(i, base.isZero() ? kick : Eigen::Vector3d(base + kick));
+    }
   }
   for (int i : r.integers("blocked")) {
     if (i < 0 || i >= n) {
@@ -112,7 +123,19 @@ void randomSet(Reader& r, Build& b) {
         x.push_back(centre + Eigen::Vector3d(radius * c.x(), height * y, radius * c.z()));
     }
   }
-  addSet(r, b, x);
+  // Random velocities (effects group): drawn after every position, so a scene without a
+  // `speed` keeps its points.
+  const double speed = r.number("speed"), spread = r.number("speed_spread");
+  const Eigen::Vector3d direction = r.vec3("direction");
+  const double angle = r.number("angle") * M_PI / 180;
+  if (speed == 0) return addSet(r, b, x);
+  if (direction.norm() == 0) return r.error("direction", "a zero direction");
+  std::vector<Eigen::Vector3d> v;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double s = speed * (1 + spread * (2 * random.uniform() - 1));
+    v.push_back(r.vec3("velocity") + s * random.inCone(direction.normalized(), angle));
+  }
+  addSet(r, b, x, {}, {}, v);
 }
 
 // A particle per vertex of a mesh file, in the file's vertex order.
@@ -134,27 +157,36 @@ void meshSet(Reader& r, Build& b) {
 }
 
 void weight(Reader& r, Build& b) {
-  b.sim.forces().add<sim::Weight>(r.vec3("g"));
+  const auto g = r.vec3Track("g");
+  auto* f = &b.sim.forces().add<sim::Weight>(g.at(0));
+  b.animate(g, [f](const Eigen::Vector3d& v) { f->g = v; });
 }
 
 void viscosity(Reader& r, Build& b) {
-  const double k = r.number("k");
-  if (k > 0) b.sim.forces().add<sim::Viscosity>(k);  // k = 0: no force (nothing to add)
+  const auto k = r.track("k");
+  if (k.constant() && k.at(0) == 0) return;  // k = 0: no force (nothing to add)
+  auto* f = &b.sim.forces().add<sim::Viscosity>(k.at(0));
+  b.animate(k, [f](double v) { f->k = v; });
 }
 
 void gravitation(Reader& r, Build& b) {
-  b.sim.forces().add<sim::PairwiseGravitation>(r.number("G"), r.number("softening"));
+  const auto G = r.track("G");
+  auto* f = &b.sim.forces().add<sim::PairwiseGravitation>(G.at(0), r.number("softening"));
+  b.animate(G, [f](double v) { f->G = v; });
 }
 
 void coulomb(Reader& r, Build& b) {
-  b.sim.forces().add<sim::PairwiseCoulomb>(r.number("C"), r.number("softening"));
+  const auto C = r.track("C");
+  auto* f = &b.sim.forces().add<sim::PairwiseCoulomb>(C.at(0), r.number("softening"));
+  b.animate(C, [f](double v) { f->C = v; });
 }
 
 // Damped springs of one set: a chain (i, i+1), explicit pairs, or the edges of its mesh.
 void springs(Reader& r, Build& b) {
   const SetRange* set = b.set(r, "set");
   const std::string topology = r.text("topology");
-  const double rest = r.number("rest"), ks = r.number("ks"), kd = r.number("kd");
+  const auto ksTrack = r.track("ks"), kdTrack = r.track("kd");
+  const double rest = r.number("rest"), ks = ksTrack.at(0), kd = kdTrack.at(0);
   const auto pairs = r.integers("pairs");
   if (!set) return;
   const auto& x = b.sim.particles().positions();
@@ -182,7 +214,16 @@ void springs(Reader& r, Build& b) {
         *set->mesh, rest >= 0 ? sim::RestLength::fixed(rest) : sim::RestLength::edgeLength(), ks,
         kd, set->first);
   }
-  b.springs.push_back(&b.sim.forces().add<sim::SpringForce>(std::move(list)).springs);
+  auto* springs = &b.sim.forces().add<sim::SpringForce>(std::move(list)).springs;
+  b.springs.push_back(springs);
+  const auto setAll = [springs](const double* newKs, const double* newKd) {
+    for (int s = 0; s < springs->size(); ++s) {
+      const auto& old = (*springs)[s];
+      springs->set(s, old.rest, newKs ? *newKs : old.ks, newKd ? *newKd : old.kd);
+    }
+  };
+  b.animate(ksTrack, [setAll](double v) { setAll(&v, nullptr); });
+  b.animate(kdTrack, [setAll](double v) { setAll(nullptr, &v); });
 }
 
 void voxelField(Reader& r, Build& b) {
@@ -200,7 +241,8 @@ void voxelField(Reader& r, Build& b) {
     const Eigen::Vector3d centre = grid.centre();
     grid = sim::sphereSurfaceField(std::move(grid), centre, radius, magnitude);
   }
-  b.sim.forces().add<sim::VoxelFieldForce>(std::move(grid));
+  const auto* field = &b.sim.forces().add<sim::VoxelFieldForce>(std::move(grid)).field;
+  if (b.fields) b.fields->push_back(field);
 }
 
 void expression(Reader& r, Build& b) {
@@ -214,6 +256,37 @@ void expression(Reader& r, Build& b) {
   } catch (const ExpressionError& e) {
     r.context().diagnostics.error(e.place, e.key, e.what());
   }
+}
+
+// Effects group (gases, flock, smoke, sparks): Reynolds's boids, curl noise, hard spheres.
+void boids(Reader& r, Build& b) {
+  sim::BoidRules rules;
+  rules.radius = r.number("radius");
+  rules.separation = r.number("separation");
+  rules.separate = r.number("separate");
+  rules.align = r.number("align");
+  rules.cohere = r.number("cohere");
+  rules.cruise = r.number("cruise");
+  rules.speedRate = r.number("speed_rate");
+  rules.home = r.vec3("home");
+  rules.reach = r.number("reach");
+  rules.homeRate = r.number("home_rate");
+  if (rules.separation > rules.radius) return r.error("separation", "larger than `radius`");
+  b.sim.forces().add<sim::BoidsForce>(rules);
+}
+
+void curlNoise(Reader& r, Build& b) {
+  sim::CurlNoiseParams p;
+  p.scale = r.number("scale");
+  p.speed = r.number("speed");
+  p.evolve = r.number("evolve");
+  p.seed = std::uint64_t(r.integer("seed"));
+  b.sim.forces().add<sim::CurlNoiseForce>(p, r.number("k"));
+}
+
+void hardSpheres(Reader& r, Build& b) {
+  auto spheres = std::make_shared<sim::HardSpheres>(r.number("radius"), r.number("restitution"));
+  b.sim.addAfterStep([spheres](sim::ParticleSystem& ps, double) { spheres->resolve(ps); });
 }
 
 void planeCollider(Reader& r, Build& b) {
@@ -252,35 +325,63 @@ void boxCollider(Reader& r, Build& b) {
     b.sim.colliders().add<sim::PlaneCollider>(sim::Plane::throughPoint(n, lo), e);
     b.sim.colliders().add<sim::PlaneCollider>(sim::Plane::throughPoint(-n, hi), e);
   }
+  if (b.shapes) b.shapes->push_back({lo, hi, nullptr});
 }
 
 void meshCollider(Reader& r, Build& b) {
   const std::string name = r.text("file");
   const double e = r.number("restitution"), tolerance = r.number("tolerance");
   try {
-    const sim::Mesh mesh = io::loadMesh(b.file(name));
-    for (const auto& t : mesh.triangles)
-      addTriangle(r, b, mesh.vertices[size_t(t[0])], mesh.vertices[size_t(t[1])],
-                  mesh.vertices[size_t(t[2])], e, tolerance, false);
+    auto mesh = std::make_shared<sim::Mesh>(io::loadMesh(b.file(name)));
+    if (tolerance == 0) {  // one collider behind a bounding box: paths far away cost one test
+      b.sim.colliders().add<sim::MeshCollider>(*mesh, e);
+    } else {
+      for (const auto& t : mesh->triangles)
+        addTriangle(r, b, mesh->vertices[size_t(t[0])], mesh->vertices[size_t(t[1])],
+                    mesh->vertices[size_t(t[2])], e, tolerance, false);
+    }
+    if (b.shapes) b.shapes->push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), mesh});
   } catch (const std::exception& err) {
     r.error("file", err.what());
   }
 }
 
-const std::vector<std::string> kStyles{"spheres", "none"};
-
 }  // namespace
 
-const Keys& setKeys() {
-  static const Keys keys{
-      number("mass", "1", 1e-12, kInf, "", "mass of every particle"),
-      number("charge", "0", -kInf, kInf, "", "charge of every particle (Coulomb)"),
-      keyOf("velocity", Type::Vec3, "[0, 0, 0]", "start velocity of every particle"),
-      keyOf("blocked", Type::Integers, "[]", "particles (indices in the set) that never move"),
-      choiceOf("style", kStyles, "how the generic view draws the set"),
-      number("style_radius", "1", 0, kInf, "length", "sphere radius in the generic view"),
-      keyOf("style_color", Type::Color, "[0.9, 0.9, 0.9, 1]", "colour in the generic view"),
+Keys styleKeys(const std::string& defaultStyle) {
+  std::vector<std::string> styles{"spheres", "sprites", "lines", "trails", "surface", "none"};
+  std::erase(styles, defaultStyle);
+  styles.insert(styles.begin(), defaultStyle);
+  return {
+      choiceOf("style", styles,
+               "how the generic view draws it: lines join particle i to i+1; trails draw each "
+               "particle's last `style_trail` frames; surface draws a mesh set's triangles"),
+      number("style_radius", "1", 0, kInf, "length", "spheres: radius"),
+      number("style_size", "1", 0, kInf, "length", "sprites: side of each camera-facing square"),
+      keyOf("style_color", Type::Color, "[0.9, 0.9, 0.9, 1]", "colour"),
+      keyOf("style_texture", Type::String, "",
+            "sprites, surface: image file beside the scene or in the assets folder (sprites "
+            "without one: a soft spot)"),
+      choiceOf("style_blend", {"additive", "alpha"},
+               "sprites: additive (glows, order-free) or alpha (covers)"),
+      integer("style_trail", "10", 1, 1000, "trails: frames of each particle's path drawn"),
   };
+}
+
+const Keys& setKeys() {
+  static const Keys keys = [] {
+    Keys k{
+        number("mass", "1", 1e-12, kInf, "", "mass of every particle"),
+        number("charge", "0", -kInf, kInf, "", "charge of every particle (Coulomb)"),
+        keyOf("velocity", Type::Vec3, "[0, 0, 0]", "start velocity of every particle"),
+        number("velocity_random", "0", 0, kInf, "length/s",
+               "adds to each a random velocity uniform in a ball of this radius"),
+        integer("velocity_seed", "1", 0, 2147483647, "seed of the random velocities"),
+        keyOf("blocked", Type::Integers, "[]", "particles (indices in the set) that never move"),
+    };
+    for (auto& s : styleKeys("spheres")) k.push_back(s);
+    return k;
+  }();
   return keys;
 }
 
@@ -315,7 +416,14 @@ const std::vector<KindEntry>& setKinds() {
          keyOf("size", Type::Vec3, "[1, 1, 1]", "box side lengths"),
          number("radius", "1", 0, kInf, "", "sphere/disc radius, cone radius at its height"),
          number("height", "1", 0, kInf, "", "cone height"),
-         integer("seed", "1", 0, 2147483647, "random seed (same seed, same points)")}},
+         integer("seed", "1", 0, 2147483647, "random seed (same seed, same points)"),
+         number("speed", "0", 0, kInf, "length/s",
+                "each particle also gets this speed in a random direction (added to `velocity`)"),
+         number("speed_spread", "0", 0, 1, "",
+                "speeds uniform in speed * [1 - spread, 1 + spread]"),
+         keyOf("direction", Type::Vec3, "[0, 1, 0]", "the axis of the random directions"),
+         number("angle", "180", 0, 180, "degrees",
+                "directions uniform within this angle of `direction` (180: any direction)")}},
        randomSet},
       {{"mesh",
         "a particle per vertex of a mesh file (assimp: ASE, OBJ, ...)",
@@ -336,20 +444,20 @@ const std::vector<KindEntry>& forceKinds() {
   static const std::vector<KindEntry> kinds{
       {{"weight",
         "f = m g on every particle (thesis 3.4.1)",
-        {keyOf("g", Type::Vec3, "[0, -9, 0]", "acceleration of gravity")}},
+        {animated(keyOf("g", Type::Vec3, "[0, -9, 0]", "acceleration of gravity"))}},
        weight},
       {{"viscosity",
         "air drag f = -k v (thesis 3.4.2); k = 0 adds nothing",
-        {number("k", kRequired, 0, kInf, "", "drag coefficient")}},
+        {animated(number("k", kRequired, 0, kInf, "", "drag coefficient"))}},
        viscosity},
       {{"gravitation",
         "pairwise f = G m1 m2 / r^2 (thesis 3.4.3)",
-        {number("G", "1", 0, kInf, "", "gravitational constant"),
+        {animated(number("G", "1", 0, kInf, "", "gravitational constant")),
          number("softening", "0", 0, kInf, "length", "eps in r^2 + eps^2")}},
        gravitation},
       {{"coulomb",
         "pairwise f = C q1 q2 / r^2, like charges repel (thesis 3.4.4)",
-        {number("C", "200", -kInf, kInf, "", "Coulomb constant"),
+        {animated(number("C", "200", -kInf, kInf, "", "Coulomb constant")),
          number("softening", "0", 0, kInf, "length", "eps in r^2 + eps^2")}},
        coulomb},
       {{"springs",
@@ -358,8 +466,8 @@ const std::vector<KindEntry>& forceKinds() {
          choiceOf("topology", {"chain", "pairs", "mesh-edges"}, "which particles are joined"),
          number("rest", "-1", -1, kInf, "length",
                 "rest length; -1: the start distance (mesh: edge length)"),
-         number("ks", kRequired, 0, kInf, "", "stiffness"),
-         number("kd", "0", 0, kInf, "", "damping along the spring"),
+         animated(number("ks", kRequired, 0, kInf, "", "stiffness")),
+         animated(number("kd", "0", 0, kInf, "", "damping along the spring")),
          keyOf("pairs", Type::Integers, "[]",
                "topology 'pairs': i0, j0, i1, j1, ... (set indices)")}},
        springs},
@@ -379,6 +487,31 @@ const std::vector<KindEntry>& forceKinds() {
          keyOf("fy", Type::String, "0", "y component of the force"),
          keyOf("fz", Type::String, "0", "z component of the force")}},
        expression},
+      // Effects group (gases, flock, smoke, sparks).
+      {{"boids",
+        "Reynolds's flocking rules (separation, alignment, cohesion) and a cruise speed, "
+        "neighbours found with a uniform grid: O(n) a step",
+        {number("radius", "2", 1e-9, kInf, "length", "the neighbourhood a boid sees"),
+         number("separation", "0.7", 0, kInf, "length", "nearer than this, push apart"),
+         number("separate", "1.5", 0, kInf, "length/s^2",
+                "separation weight: a = w sum (x_i - x_j) separation / d^2"),
+         number("align", "1", 0, kInf, "1/s", "alignment rate: a = w (mean v_j - v_i)"),
+         number("cohere", "0.4", 0, kInf, "1/s^2", "cohesion rate: a = w (centre_j - x_i)"),
+         number("cruise", "1", 0, kInf, "length/s", "preferred speed"),
+         number("speed_rate", "0.5", 0, kInf, "1/s", "rate of the pull to the cruise speed"),
+         keyOf("home", Type::Vec3, "[0, 0, 0]", "the centre of the bounds"),
+         number("reach", "0", 0, kInf, "length", "beyond this distance from `home`, turn back"),
+         number("home_rate", "0", 0, kInf, "1/s^2",
+                "how hard: a = -w (x - home)(1 - reach / |x - home|) (0: no bounds)")}},
+       boids},
+      {{"curl-noise",
+        "drag towards a divergence-free curl-noise flow (Bridson 2007): f = m k (u(x, t) - v)",
+        {number("scale", "1", 1e-9, kInf, "length", "size of the swirls"),
+         number("speed", "1", -kInf, kInf, "length/s", "the flow's speed scale"),
+         number("evolve", "0.2", -kInf, kInf, "1/s", "how fast the pattern changes"),
+         integer("seed", "1", 0, 2147483647, "noise seed"),
+         number("k", "5", 0, kInf, "1/s", "how fast particles take the flow's velocity")}},
+       curlNoise},
   };
   return kinds;
 }
@@ -416,6 +549,12 @@ const std::vector<KindEntry>& colliderKinds() {
                "mesh file, beside the scene or in the assets folder"),
          number("tolerance", "0", 0, kInf, "length", "inside-test tolerance")}},
        meshCollider},
+      // Effects group (gases, flock, smoke, sparks).
+      {{"hard-spheres",
+        "every particle a sphere of `radius`: touching pairs that approach bounce off each "
+        "other (after the other colliders, each step)",
+        {number("radius", kRequired, 1e-9, kInf, "length", "sphere radius")}},
+       hardSpheres},
   };
   return kinds;
 }
