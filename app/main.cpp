@@ -309,6 +309,13 @@ std::string versionText() {
 
 }  // namespace
 
+// Every line of a message starts with "opensim: " (a scene's errors come one per line).
+static void printError(const std::string& message) {
+  std::istringstream lines(message);
+  for (std::string line; std::getline(lines, line);)
+    std::fprintf(stderr, "opensim: %s\n", line.c_str());
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"OpenSIM " OPENSIM_VERSION
                ": particle-system demos from the thesis, rendered off-screen"};
@@ -473,7 +480,7 @@ int main(int argc, char** argv) {
     return 128 + e.signalNumber();
   } catch (const std::exception& e) {
     std::fflush(stdout);
-    std::fprintf(stderr, "opensim: %s\n", e.what());
+    printError(e.what());
     return 2;
   }
   return exitCode;

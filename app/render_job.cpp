@@ -191,9 +191,10 @@ std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
   if (options.quality != render::Quality::Final) options.samples = quality.samples;
   const std::string msaa =
       options.samples > 1 ? std::to_string(options.samples) + "x MSAA" : "no MSAA";
-  std::fprintf(stderr, "opensim: render: quality %s (%s, %s sprites, x264 %s)\n",
-               std::string(quality.name).c_str(), msaa.c_str(),
-               quality.pointSprites ? "point" : "quad", std::string(quality.preset).c_str());
+  if (verbosity() != Verbosity::Quiet)
+    std::fprintf(stderr, "opensim: render: quality %s (%s, %s sprites, x264 %s)\n",
+                 std::string(quality.name).c_str(), msaa.c_str(),
+                 quality.pointSprites ? "point" : "quad", std::string(quality.preset).c_str());
   const Assets assets = Assets::locate();
   render::installInterruptHandlers();
   render::ContextOptions contextOptions{options.width, options.height, options.samples};

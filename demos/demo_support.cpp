@@ -66,10 +66,8 @@ fs::path Assets::file(const std::string& relative) const {
   const fs::path path = root_ / relative;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
-    throw std::runtime_error(
-        "missing asset " + path.string() +
-        "; regenerate the assets with: cmake --build build/release --target make_assets"
-        " (or set OPENSIM_ASSETS to the folder that holds them)");
+    throw std::runtime_error("missing asset " + path.string() + "; " +
+                             scene::regenerateAssetsHint());
   }
   return path;
 }

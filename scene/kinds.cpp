@@ -15,10 +15,17 @@
 
 namespace opensim::scene {
 
+std::string regenerateAssetsHint() {
+  return "regenerate the assets with: cmake --build build/release --target make_assets"
+         " (or set OPENSIM_ASSETS to the folder that holds them)";
+}
+
 std::filesystem::path Build::file(const std::string& name) const {
   std::error_code ec;
   if (std::filesystem::exists(sceneFolder / name, ec)) return sceneFolder / name;
-  return assetsFolder / name;
+  if (std::filesystem::exists(assetsFolder / name, ec)) return assetsFolder / name;
+  throw std::runtime_error("missing file " + (assetsFolder / name).string() +
+                           " (nor beside the scene); " + regenerateAssetsHint());
 }
 
 const SetRange* Build::set(Reader& r, const std::string& key) const {

@@ -36,6 +36,9 @@ struct ColliderShape {
 };
 
 // The scene being built.
+// How to get the committed assets back (cited by every missing-file error).
+std::string regenerateAssetsHint();
+
 struct Build {
   sim::Simulation& sim;
   std::map<std::string, SetRange>& sets;
@@ -53,7 +56,8 @@ struct Build {
     if (!track.constant() && animations)
       animations->push_back([track, apply](double t) { apply(track.at(t)); });
   }
-  // A file named by a scene: beside the scene file, else in the assets folder.
+  // A file named by a scene: beside the scene file, else in the assets folder; neither: throws,
+  // naming both and how to regenerate the assets.
   std::filesystem::path file(const std::string& name) const;
   // The set named by key `key` of r (reported there when unknown); null then.
   const SetRange* set(Reader& r, const std::string& key) const;

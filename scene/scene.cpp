@@ -179,11 +179,11 @@ SetLook readStyle(Reader& r, const std::string& name, const SetRange& range, con
   look.size = r.number("style_size");
   look.color = r.color("style_color");
   if (const std::string texture = r.text("style_texture"); !texture.empty()) {
-    look.texture = b.file(texture);
-    std::error_code ec;
-    if (!fs::is_regular_file(look.texture, ec))
-      r.error("style_texture",
-              "no image '" + texture + "' beside the scene or in " + b.assetsFolder.string());
+    try {
+      look.texture = b.file(texture);
+    } catch (const std::exception& e) {
+      r.error("style_texture", e.what());
+    }
   }
   look.additive = r.text("style_blend") == "additive";
   look.trail = r.integer("style_trail");

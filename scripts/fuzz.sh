@@ -25,6 +25,9 @@ targets=("$@")
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz --parallel "$(nproc)"
 
+# Leaks inside third-party libraries (assimp keeps importer state) are theirs, not findings:
+# the same suppression list as the sanitizer pass.
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 limit=(-runs="$runs")
 [ -z "$seconds" ] || limit=(-max_total_time="$seconds")
 failed=0

@@ -3,6 +3,7 @@
 // with the suite's thresholds, fails a changed one with exit 1 and a difference image, and
 // writes JUnit XML that counts the failure.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -24,7 +25,9 @@ namespace {
 const fs::path kGoldens = OPENSIM_GOLDEN_SOURCE_DIR;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("opensim_golden_command_" + name);
+  // One folder per process: ctest runs this suite's tests side by side.
+  const fs::path dir = fs::temp_directory_path() /
+                       ("opensim_golden_command_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }

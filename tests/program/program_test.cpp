@@ -165,7 +165,7 @@ TEST(Program, ToleranceRefusesAChosenSettingAndAnImpossibleTolerance) {
   // 1e-17 of the start height is below double rounding: no step and method reach it.
   r = run("render collision --tolerance 1e-17 --seconds 8 --out " + out.string());
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("meets it for\n  collision"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("meets it for\nopensim:   collision"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("the lowest was"), std::string::npos) << r.output;
   for (const std::string bad : {"-1", "0", "nan", "abc"}) {
     r = run("render rope --tolerance " + bad + " --out " + out.string());
