@@ -1,13 +1,13 @@
 // The committed assets/ are exactly what tools/make_assets writes, and it writes the same
 // bytes every run (no clock, no unseeded randomness, no uninitialised memory).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 
+#include "tests/support/temp_folder.h"
 #include "tools/make_assets/asset_set.h"
 
 namespace {
@@ -15,30 +15,12 @@ namespace {
 namespace fs = std::filesystem;
 using opensim::assets::assetFiles;
 using opensim::assets::writeAllAssets;
+using TempDir = opensim::testing::TempFolder;
 
 std::string readBytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
-
-// A fresh folder under the system temp dir, removed when the test ends.
-class TempDir {
- public:
-  explicit TempDir(const std::string& tag)
-      : path_(fs::temp_directory_path() /
-              ("opensim_assets_" + tag + "_" + std::to_string(static_cast<long>(::getpid())))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 TEST(AssetFiles, GeneratorWritesEveryListedFile) {
   TempDir dir("listed");

@@ -10,6 +10,7 @@
 
 #include "demos/demo.h"
 #include "sim/simulation.h"
+#include "tests/support/temp_folder.h"
 
 namespace fs = std::filesystem;
 namespace od = opensim::demos;
@@ -74,9 +75,9 @@ TEST(Checkpoint, ARestoreOfAnotherParticleCountIsRefused) {
 
 class CheckpointFile : public ::testing::Test {
  protected:
-  fs::path file = fs::temp_directory_path() / "opensim_checkpoint_test.ckpt";
+  opensim::testing::TempFolder folder{"checkpoint_file"};
+  fs::path file = folder / "run.ckpt";
   od::Checkpoint c{"fireworks", "seed=1\nfps=30\n", 150, std::string("\0\1state\xff", 8)};
-  void TearDown() override { fs::remove(file); }
   std::string bytes() {
     std::ifstream in(file, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

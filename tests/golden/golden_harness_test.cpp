@@ -9,11 +9,12 @@
 
 #include "tests/golden/golden_check.h"
 #include "tests/golden/image_mutations.h"
-#include "tests/golden/temp_folder.h"
+#include "tests/support/temp_folder.h"
 
 namespace opensim::golden {
 namespace {
 namespace fs = std::filesystem;
+using opensim::testing::TempFolder;
 
 // A 64x48 picture: a vertical gradient and a bright square, opaque.
 image::Image picture(int squareX = 20) {

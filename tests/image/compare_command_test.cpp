@@ -8,15 +8,15 @@
 #include <fstream>
 #include <sstream>
 
-#include "temp_dir.h"
 #include "test_images.h"
+#include "tests/support/temp_folder.h"
 
 namespace opensim::demos {
 namespace {
 
 using image::Image;
 using image::testing::scene;
-using image::testing::TempDir;
+using TempDir = opensim::testing::TempFolder;
 using image::testing::withNoise;
 using image::testing::withPixels;
 

@@ -8,14 +8,14 @@
 #include "image/compare.h"
 #include "image/compare_folders.h"
 #include "image/report.h"
-#include "temp_dir.h"
 #include "test_images.h"
+#include "tests/support/temp_folder.h"
 
 namespace opensim::image {
 namespace {
 
 using testing::scene;
-using testing::TempDir;
+using TempDir = opensim::testing::TempFolder;
 using testing::uniform;
 using testing::withNoise;
 using testing::withPixels;

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "image/compare.h"
-#include "temp_dir.h"
 #include "test_images.h"
+#include "tests/support/temp_folder.h"
 
 #ifndef OPENSIM_IDIFF
 #define OPENSIM_IDIFF "idiff"
@@ -23,7 +23,7 @@ namespace opensim::image {
 namespace {
 
 using testing::scene;
-using testing::TempDir;
+using TempDir = opensim::testing::TempFolder;
 using testing::withNoise;
 using testing::withPixels;
 

@@ -1,6 +1,8 @@
 // Writes scene text to a temporary file and builds it, for the scene tests.
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -10,7 +12,9 @@
 namespace opensim::scene::testing {
 
 inline std::filesystem::path writeScene(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "opensim_scene_tests";
+  // One folder per process: ctest runs the scene tests as processes side by side.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("opensim_scene_tests_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / (name + ".toml");
   std::ofstream(file) << text;

@@ -15,8 +15,8 @@
 
 #include "image/image.h"
 #include "tests/program/program_run.h"
+#include "tests/support/temp_folder.h"
 #include "tests/teaching/devtools_pipe.h"
-#include "tests/teaching/temp_folder.h"
 
 namespace fs = std::filesystem;
 using opensim::testing::run;

@@ -7,7 +7,7 @@
 
 #include "app/catalogue.h"
 #include "tests/program/program_run.h"
-#include "tests/teaching/temp_folder.h"
+#include "tests/support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using opensim::testing::run;

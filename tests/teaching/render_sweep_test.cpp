@@ -13,7 +13,7 @@
 #include "image/image.h"
 #include "tests/program/program_run.h"
 #include "tests/render/video_decode.h"
-#include "tests/teaching/temp_folder.h"
+#include "tests/support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using opensim::testing::run;

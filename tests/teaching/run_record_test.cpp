@@ -16,7 +16,7 @@ extern "C" {
 #include "app/run_record.h"
 #include "image/png_text.h"
 #include "tests/program/program_run.h"
-#include "tests/teaching/temp_folder.h"
+#include "tests/support/temp_folder.h"
 
 namespace fs = std::filesystem;
 using opensim::testing::run;

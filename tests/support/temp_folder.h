@@ -1,4 +1,6 @@
-// A fresh folder under the system temp folder, removed with its contents at scope exit.
+// A test's own empty folder under the system's temporary directory, removed with its contents
+// when it goes out of scope: <tmp>/opensim_<name>_<pid>_<n>. ctest runs each test in its own
+// process, several at once, so the pid keeps concurrent tests apart and n the folders of one.
 #pragma once
 
 #include <unistd.h>
@@ -7,14 +9,14 @@
 #include <filesystem>
 #include <string>
 
-namespace opensim::golden {
+namespace opensim::testing {
 
 class TempFolder {
  public:
-  TempFolder() {
+  explicit TempFolder(const std::string& name = "test") {
     static std::atomic<int> counter{0};
     path_ = std::filesystem::temp_directory_path() /
-            ("opensim_golden_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+            ("opensim_" + name + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -24,10 +26,12 @@ class TempFolder {
   }
   TempFolder(const TempFolder&) = delete;
   TempFolder& operator=(const TempFolder&) = delete;
+
   const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
 
  private:
   std::filesystem::path path_;
 };
 
-}  // namespace opensim::golden
+}  // namespace opensim::testing
