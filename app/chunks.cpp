@@ -188,6 +188,12 @@ int renderChunk(const std::vector<std::string>& names, const RenderOptions& opt,
   if (!opt.video) throw ParamError("--frames: a chunk is a video; drop --no-video");
   if (opt.everyFrame || opt.stillTimes || !opt.exportFormat.empty() || !opt.plots.empty())
     throw ParamError("--frames: stills, --export and --plot are not written by chunked renders");
+  // A sweep's tiles each have a state of their own: a chunk of one is not a chunk of the
+  // single demo (render its tiles as separate chunked renders with --set instead).
+  if (!opt.sweeps.empty())
+    throw ParamError(
+        "--frames/--checkpoint-every/--resume: a --sweep is rendered in one go; split it by "
+        "tile instead (one render each with --set KEY=VALUE)");
   const DemoInfo& info = findDemo(names[0]);
   checkSettings({&info}, opt.settings);
   auto settings = settingsFor(info, opt.settings);

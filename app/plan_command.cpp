@@ -8,6 +8,7 @@
 #include "base/output_file.h"
 #include "demos/demo.h"
 #include "demos/frame_source.h"
+#include "demos/sweep.h"
 
 namespace opensim::demos {
 namespace fs = std::filesystem;
@@ -32,17 +33,16 @@ std::string commandLine(const std::vector<std::string>& words) {
 }
 
 struct Commands {
-  std::vector<std::string> chunks;  // one command line per chunk
-  std::vector<std::pair<int, int>> frames;
-  std::string join;
-  std::string joined;  // the joined video's path
+  std::vector<std::string> chunks;  // one command line per job: a chunk (of a tile)
+  std::vector<std::string> joins;   // one concat per video
+  std::string joined;               // the joined video's path, or the tiles' folder
+  int tiles = 1;
 };
 
-Commands commandsFor(const PlanOptions& o, const std::string& program, const fs::path& out) {
-  const DemoInfo& info = findDemo(o.demo);
+// The chunks of one video and their join: the demo with `settings`, into `out`.
+void addVideo(Commands& c, const PlanOptions& o, const DemoInfo& info, const std::string& program,
+              const fs::path& out, const std::vector<std::string>& settings) {
   const double seconds = o.seconds > 0 ? o.seconds : info.defaultSeconds;
-  Commands c;
-  c.frames = splitFrames(frameCount(seconds, o.fps), o.fps, o.chunks);
   std::vector<std::string> render = {program,     "-q",
                                      "render",    info.name,
                                      "--out",     out.string(),
@@ -51,24 +51,49 @@ Commands commandsFor(const PlanOptions& o, const std::string& program, const fs:
                                      "--fps",     std::to_string(o.fps),
                                      "--samples", std::to_string(o.samples)};
   if (o.seconds > 0) render.insert(render.end(), {"--seconds", shortNumber(o.seconds)});
-  for (const auto& s : o.settings) render.insert(render.end(), {"--set", s});
+  for (const auto& s : settings) render.insert(render.end(), {"--set", s});
   if (o.checkpointEvery > 0)
     render.insert(render.end(), {"--checkpoint-every", std::to_string(o.checkpointEvery)});
-  c.joined = (out / (info.name + ".mp4")).string();
-  std::vector<std::string> join = {program, "concat", c.joined};
-  for (const auto& [a, b] : c.frames) {
+  std::vector<std::string> join = {program, "concat", (out / (info.name + ".mp4")).string()};
+  for (const auto& [a, b] : splitFrames(frameCount(seconds, o.fps), o.fps, o.chunks)) {
     auto words = render;
     words.insert(words.end(), {"--frames", std::to_string(a) + ":" + std::to_string(b)});
     c.chunks.push_back(commandLine(words));
     join.push_back((out / chunkFileName(info.name, a, b)).string());
   }
-  c.join = commandLine(join);
+  c.joins.push_back(commandLine(join));
+}
+
+// A sweep's tiles each need their own state, so across machines a sweep is split by tile:
+// each tile is a video of its own (in OUT/<tile tag>/), cut into chunks like any render.
+Commands commandsFor(const PlanOptions& o, const std::string& program, const fs::path& out) {
+  const DemoInfo& info = findDemo(o.demo);
+  Commands c;
+  if (o.sweeps.empty()) {
+    addVideo(c, o, info, program, out, o.settings);
+    c.joined = (out / (info.name + ".mp4")).string();
+    return c;
+  }
+  const auto tiles = sweepTiles(info, parseSweeps(o.sweeps), o.settings);
+  for (const auto& tile : tiles) addVideo(c, o, info, program, out / tile.tag, tile.settings);
+  c.tiles = int(tiles.size());
+  c.joined = (out / ("<tile>/" + info.name + ".mp4")).string();
   return c;
+}
+
+// The joins as script lines (a single one replaces the shell).
+std::string joinLines(const Commands& c) {
+  if (c.joins.size() == 1) return "exec " + c.joins.front() + "\n";
+  std::string lines = "set -e\n";
+  for (const auto& j : c.joins) lines += j + "\n";
+  return lines;
 }
 
 std::string header(const PlanOptions& o, const Commands& c, const std::string& how) {
   std::ostringstream s;
-  s << "# opensim plan: " << o.demo << " in " << c.chunks.size() << " chunks " << how << ";\n"
+  s << "# opensim plan: " << o.demo;
+  if (c.tiles > 1) s << ", a sweep of " << c.tiles << " tiles (a video each),";
+  s << " in " << c.chunks.size() << " chunks " << how << ";\n"
     << "# the chunks and the joined " << c.joined << " are written to a folder every worker "
     << "shares.\n";
   return s.str();
@@ -96,7 +121,8 @@ std::map<std::string, std::string> parallelJobs(const PlanOptions& o, const Comm
   if (!o.hosts.empty()) s << " --sshlogin " << quoted(o.hosts);
   s << " <<'CHUNKS'\n";
   for (const auto& line : c.chunks) s << line << "\n";
-  s << "CHUNKS\n" << c.join << "\n";
+  s << "CHUNKS\n";
+  for (const auto& j : c.joins) s << j << "\n";
   return {{"run.sh", s.str()}};
 }
 
@@ -111,7 +137,7 @@ std::map<std::string, std::string> slurmJobs(const PlanOptions& o, const Command
   join << "#!/bin/sh\n"
        << "#SBATCH --job-name=" << name << "-join\n"
        << "#SBATCH --output=" << name << "-join-%j.out\n"
-       << "exec " << c.join << "\n";
+       << joinLines(c);
   submit << "#!/bin/sh\n"
          << "# Queues the chunks, then the join once every chunk has succeeded (afterok).\n"
          << "# Prints the join's job id.\n"
@@ -171,7 +197,7 @@ std::map<std::string, std::string> k8sJobs(const PlanOptions& o, const Commands&
   return {{"chunks.yaml", header(o, c, "as a Kubernetes Indexed Job") +
                               k8sJob(name, o, mount, int(c.chunks.size()),
                                      chunkCase(c, "JOB_COMPLETION_INDEX", ""))},
-          {"join.yaml", k8sJob(name + "-join", o, mount, 1, "exec " + c.join + "\n")},
+          {"join.yaml", k8sJob(name + "-join", o, mount, 1, joinLines(c))},
           {"submit.sh", submit.str()}};
 }
 
@@ -222,6 +248,11 @@ void addPlanCommand(CLI::App& app, std::function<void(int)> setExit) {
   plan->add_option("--seconds", o.seconds, "Length (default: the demo's own)")
       ->check(numberIn(0.001, 3600.0));
   plan->add_option("--set", o.settings, "Demo parameter, key=value (repeatable)")
+      ->allow_extra_args(false)
+      ->take_all();
+  plan->add_option("--sweep", o.sweeps,
+                   "KEY=V1,V2,...: one video per tile, each in chunks (repeatable: every "
+                   "combination)")
       ->allow_extra_args(false)
       ->take_all();
   plan->add_option("--checkpoint-every", o.checkpointEvery,

@@ -7,6 +7,7 @@
 //             join (join.sbatch) and submit.sh, which queues the join afterok the array;
 //   k8s       an Indexed Job (chunks.yaml, the chunk by $JOB_COMPLETION_INDEX), the join Job
 //             (join.yaml) and submit.sh, which applies the join when the chunks complete.
+// With --sweep, each tile is a video of its own in RENDER_OUT/<tile tag>/, in N chunks.
 // Printed, or written into --out DIR. The chunk videos and the joined DEMO.mp4 go to
 // --render-out, a folder every worker shares.
 #pragma once
@@ -33,6 +34,7 @@ struct PlanOptions {
   int width = 1280, height = 720, fps = 30, samples = 4, checkpointEvery = 0;
   double seconds = 0;  // 0: the demo's own
   std::vector<std::string> settings;
+  std::vector<std::string> sweeps;  // --sweep KEY=V1,V2: a video per tile (demos/sweep.h)
 };
 
 // File name -> contents (one file for parallel, three for slurm and k8s). Throws ParamError

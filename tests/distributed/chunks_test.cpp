@@ -151,6 +151,10 @@ TEST(ChunkErrors, BadRangesAndMismatchedVideosExitTwoNamingTheProblem) {
   r = run("render fireworks --frames 200:100 --out " + out.string() + kSize);
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("expected 0 <= A < B <= 300"), std::string::npos) << r.output;
+  r = run("render rope --sweep integrator=euler,rk4 --frames 0:30 --out " + out.string() + kSize);
+  EXPECT_EQ(r.exitCode, 2);  // it used to render rope unswept and exit 0
+  EXPECT_NE(r.output.find("a --sweep is rendered in one go"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "rope-frames-000000-000030.mp4"));
   r = run("render fireworks --frames 0:30 --checkpoint-every 45 --out " + out.string() + kSize);
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.output.find("multiple of the GOP"), std::string::npos) << r.output;

@@ -56,6 +56,30 @@ TEST(Plan, GnuParallelOverTwoLocalWorkersJoinsToTheSingleRender) {
   opensim::testing::expectSameFrames(root / "renders" / "fireworks.mp4", singleRender(root), 20);
 }
 
+// A sweep across machines: a video per tile, each in chunks, each the render of that tile's
+// settings made in one go.
+TEST(Plan, ASweepIsSplitIntoAVideoPerTileEachInChunks) {
+  const fs::path root = opensim::testing::freshFolder("plan_sweep");
+  const auto plan =
+      run("plan rope --sweep integrator=euler,rk4 --chunks 2 --engine parallel --out " +
+          (root / "jobs").string() + " --render-out " + (root / "renders").string() + kRun);
+  ASSERT_EQ(plan.exitCode, 0) << plan.output;
+  const Shell ran = shell("sh " + (root / "jobs" / "run.sh").string());
+  ASSERT_EQ(ran.exitCode, 0) << ran.output;
+  for (const std::string method : {"euler", "rk4"}) {
+    const fs::path single = root / ("single-" + method);
+    const auto r =
+        run("-q render rope --set integrator=" + method + " --out " + single.string() + kRun);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    opensim::testing::expectSameFrames(root / "renders" / ("integrator-" + method) / "rope.mp4",
+                                       single / "rope" / "rope.mp4", 20);
+  }
+  // A bad sweep is the render command's error, before any file is written.
+  const auto bad = run("plan rope --sweep integrator --out " + (root / "bad").string() + kRun);
+  EXPECT_EQ(bad.exitCode, 2) << bad.output;
+  EXPECT_FALSE(fs::exists(root / "bad"));
+}
+
 TEST(Plan, TheParallelScriptNamesSeveralHostsWithSshlogin) {
   const auto plan =
       run("plan fireworks --chunks 2 --engine parallel --hosts 2/node1,2/node2" + kRun);
