@@ -181,8 +181,9 @@ void addChunkOptions(CLI::App& render, ChunkOptions& chunks) {
                     "Checkpoint folder (default OUT/DEMO.checkpoints)");
 }
 
-int renderChunk(const std::vector<std::string>& names, const RenderOptions& opt,
+int renderChunk(const std::vector<std::string>& names, const RenderOptions& asked,
                 const std::string& show, const ChunkOptions& chunks) {
+  const RenderOptions opt = withQualitySamples(asked);  // a chunk is a piece of the same run
   if (names.size() != 1 || names[0] == "all")
     throw ParamError("--frames/--checkpoint-every/--resume: render one demo at a time");
   if (!opt.video) throw ParamError("--frames: a chunk is a video; drop --no-video");
@@ -196,9 +197,7 @@ int renderChunk(const std::vector<std::string>& names, const RenderOptions& opt,
         "tile instead (one render each with --set KEY=VALUE)");
   const DemoInfo& info = findDemo(names[0]);
   checkSettings({&info}, opt.settings);
-  auto settings = settingsFor(info, opt.settings);
-  if (auto chosen = opt.demoSettings.find(info.name); chosen != opt.demoSettings.end())
-    settings.insert(settings.end(), chosen->second.begin(), chosen->second.end());
+  const auto settings = settingsOf(info, opt);
   const RunRecord record = describeRun(info, settings, opt);
   const int frames = record.frames, gop = gopFrames(opt.fps);
   const auto [first, end] =
@@ -236,14 +235,10 @@ int renderChunk(const std::vector<std::string>& names, const RenderOptions& opt,
 
   const auto started = std::chrono::steady_clock::now();
   const Assets assets = Assets::locate();
-  render::installInterruptHandlers();
-  render::ContextOptions contextOptions{opt.width, opt.height, opt.samples};
-  contextOptions.backend = opt.gl;
-  render::OffscreenContext context(contextOptions);
-  render::Renderer renderer(context, opt.shaders.empty() ? locateShaders() : opt.shaders);
-  for (fs::directory_iterator it(assets.root() / "textures", ec), stop; !ec && it != stop;
-       it.increment(ec))
-    if (it->path().extension() == ".png") renderer.texture(it->path());
+  render::ContextOptions size{opt.width, opt.height, opt.samples};
+  size.backend = opt.gl;
+  GlSession gl(size, opt.shaders, assets, opt.quality);
+  render::Renderer& renderer = gl.renderer();
   const Overlays overlays = show.empty()
                                 ? opt.overlays.value_or(Overlays::parse(info.defaultOverlays))
                                 : Overlays::parse(show);
@@ -254,9 +249,8 @@ int renderChunk(const std::vector<std::string>& names, const RenderOptions& opt,
   if (resumeAt == first)
     std::printf("%s: state hash at frame %d: %s\n", info.name.c_str(), first,
                 hex(run.demo->simulation().stateHash()).c_str());
-  render::VideoOptions videoOptions;
-  videoOptions.fps = opt.fps;
-  videoOptions.comment = record.parameterText();
+  const render::VideoOptions videoOptions =
+      videoOptionsFor(opt.quality, opt.fps, record.parameterText());
   Progress progress;
   progress.start(info.name, end - resumeAt);
   for (size_t p = done; p < pieces.size(); ++p) {

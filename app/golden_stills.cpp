@@ -92,11 +92,10 @@ void writeGoldenStills(const std::vector<const DemoInfo*>& demos,
                        "folder of their own with --out");
   }
   const Assets assets = Assets::locate();
-  render::installInterruptHandlers();
-  render::ContextOptions contextOptions{kGoldenWidth, kGoldenHeight, kGoldenSamples};
-  contextOptions.backend = options.gl;
-  render::OffscreenContext context(contextOptions);
-  render::Renderer renderer(context, options.shaders.empty() ? locateShaders() : options.shaders);
+  render::ContextOptions size{kGoldenWidth, kGoldenHeight, kGoldenSamples};
+  size.backend = options.gl;
+  GlSession gl(size, options.shaders, assets);
+  render::Renderer& renderer = gl.renderer();
   fs::create_directories(options.out);
   for (const DemoInfo* info : demos) {
     const auto plan = planGoldenStills(*info, thresholds.settingsFor(info->name));

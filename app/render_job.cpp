@@ -63,11 +63,8 @@ DemoResult renderOne(const DemoInfo& info, const RenderOptions& opt, render::Ren
   std::optional<render::Mp4Writer> video;
   if (opt.video) {
     result.video = dir / (info.name + ".mp4");
-    render::VideoOptions videoOptions;
-    videoOptions.fps = opt.fps;
-    videoOptions.comment = record.parameterText();
-    videoOptions.preset = std::string(render::qualityFacts(opt.quality).preset);
-    video.emplace(result.video, opt.width, opt.height, videoOptions);
+    video.emplace(result.video, opt.width, opt.height,
+                  videoOptionsFor(opt.quality, opt.fps, record.parameterText()));
   }
   // Read-back, stills and encoding overlap the next frames' simulation and drawing (declared
   // after the video: it feeds it, so it goes first).
@@ -170,6 +167,19 @@ std::vector<std::string> settingsOf(const DemoInfo& info, const RenderOptions& o
   return settings;
 }
 
+namespace {
+
+int prepareSamples(int samples, render::Quality quality) {
+  return quality == render::Quality::Final ? samples : render::qualityFacts(quality).samples;
+}
+
+// The interrupt handlers go in before GL starts, so an interrupt then is still a clean exit.
+render::ContextOptions prepareContext(render::ContextOptions size, render::Quality quality) {
+  render::installInterruptHandlers();
+  size.samples = prepareSamples(size.samples, quality);
+  return size;
+}
+
 void preloadTextures(render::Renderer& renderer, const Assets& assets) {
   std::error_code ec;
   for (fs::directory_iterator it(assets.root() / "textures", ec), end; !ec && it != end;
@@ -183,12 +193,34 @@ void preloadTextures(render::Renderer& renderer, const Assets& assets) {
   }
 }
 
+}  // namespace
+
+GlSession::GlSession(render::ContextOptions size, const fs::path& shaders, const Assets& assets,
+                     render::Quality quality)
+    : context_(prepareContext(size, quality)),
+      renderer_(context_, shaders.empty() ? locateShaders() : shaders) {
+  renderer_.setPointSprites(render::qualityFacts(quality).pointSprites);
+  preloadTextures(renderer_, assets);
+}
+
+RenderOptions withQualitySamples(RenderOptions options) {
+  options.samples = prepareSamples(options.samples, options.quality);
+  return options;
+}
+
+render::VideoOptions videoOptionsFor(render::Quality quality, int fps, const std::string& comment) {
+  render::VideoOptions video;
+  video.fps = fps;
+  video.comment = comment;
+  video.preset = std::string(render::qualityFacts(quality).preset);
+  return video;
+}
+
 std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
                                     const RenderOptions& asked) {
   // --quality draft: its own MSAA samples (recorded in run.json as used).
   const render::QualityFacts& quality = render::qualityFacts(asked.quality);
-  RenderOptions options = asked;
-  if (options.quality != render::Quality::Final) options.samples = quality.samples;
+  const RenderOptions options = withQualitySamples(asked);
   const std::string msaa =
       options.samples > 1 ? std::to_string(options.samples) + "x MSAA" : "no MSAA";
   if (verbosity() != Verbosity::Quiet)
@@ -196,17 +228,13 @@ std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
                  std::string(quality.name).c_str(), msaa.c_str(),
                  quality.pointSprites ? "point" : "quad", std::string(quality.preset).c_str());
   const Assets assets = Assets::locate();
-  render::installInterruptHandlers();
-  render::ContextOptions contextOptions{options.width, options.height, options.samples};
-  contextOptions.backend = options.gl;
-  render::OffscreenContext context(contextOptions);
-  render::Renderer renderer(context, options.shaders.empty() ? locateShaders() : options.shaders);
-  renderer.setPointSprites(quality.pointSprites);
+  render::ContextOptions size{options.width, options.height, options.samples};
+  size.backend = options.gl;
+  GlSession gl(size, options.shaders, assets, options.quality);
+  render::Renderer& renderer = gl.renderer();
   const Overlays none;
-  // Before any file is written: load every texture (a demo may draw one only late in its
-  // timeline), build every demo and draw its first frame, so a bad parameter, a missing or
-  // oversized texture or asset fails the run with nothing changed.
-  preloadTextures(renderer, assets);
+  // Before any file is written (and after every texture was loaded): build every demo and
+  // draw its first frame, so a bad parameter or asset fails the run with nothing changed.
   for (const DemoInfo* info : demos) {
     try {
       DrawContext probe{renderer, options.overlays ? *options.overlays : none, assets,

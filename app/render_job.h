@@ -9,7 +9,9 @@
 
 #include "demos/demo.h"
 #include "render/context.h"
+#include "render/mp4_writer.h"
 #include "render/quality.h"
+#include "render/renderer.h"
 
 namespace opensim::demos {
 
@@ -51,9 +53,25 @@ void checkSettings(const std::vector<const DemoInfo*>& demos,
                    const std::vector<std::string>& settings);
 // settingsFor, then the solver --tolerance chose for the demo (options.demoSettings).
 std::vector<std::string> settingsOf(const DemoInfo& info, const RenderOptions& options);
-// Loads every texture of the assets, so a bad or oversized one fails (ParamError) before any
-// file is written (a demo may draw one only late in its timeline).
-void preloadTextures(render::Renderer& renderer, const Assets& assets);
+// What every render command opens first: SIGINT/SIGTERM handlers, a GL context of `size`
+// (its samples replaced by the quality's unless final), the renderer with its shaders (the
+// project's when `shaders` is empty) and the quality's sprites, and every texture of the
+// assets loaded, so a bad or oversized one fails (ParamError) before any file is written (a
+// demo may draw one only late in its timeline).
+class GlSession {
+ public:
+  GlSession(render::ContextOptions size, const std::filesystem::path& shaders,
+            const Assets& assets, render::Quality quality = render::Quality::Final);
+  render::Renderer& renderer() { return renderer_; }
+
+ private:
+  render::OffscreenContext context_;
+  render::Renderer renderer_;
+};
+// `options` with the samples its quality uses (what run.json records as used).
+RenderOptions withQualitySamples(RenderOptions options);
+// The encoder's options for a run at `quality`: its x264 preset, the run's fps and comment.
+render::VideoOptions videoOptionsFor(render::Quality quality, int fps, const std::string& comment);
 
 // Renders each named demo in turn, after building each one and drawing its first frame
 // (a bad setting or asset throws ParamError before any file is written). A demo that fails

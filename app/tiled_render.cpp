@@ -183,10 +183,8 @@ DemoResult renderTiled(TiledRun& run, const std::vector<SweepAxis>& axes, const 
   std::optional<render::Mp4Writer> video;
   if (opt.video) {
     result.video = dir / (info.name + ".mp4");
-    render::VideoOptions videoOptions;
-    videoOptions.fps = opt.fps;
-    videoOptions.comment = record.parameterText();
-    video.emplace(result.video, opt.width, opt.height, videoOptions);
+    video.emplace(result.video, opt.width, opt.height,
+                  videoOptionsFor(opt.quality, opt.fps, record.parameterText()));
   }
   const Overlays overlays = opt.overlays.value_or(Overlays::parse(info.defaultOverlays));
   DrawContext context{renderer, overlays, assets, grid.tileWidth, grid.tileHeight};
@@ -283,7 +281,8 @@ bool wantsTiles(const RenderOptions& options) {
 }
 
 std::vector<DemoResult> renderTiledDemos(const std::vector<const DemoInfo*>& demos,
-                                         const RenderOptions& options) {
+                                         const RenderOptions& asked) {
+  const RenderOptions options = withQualitySamples(asked);
   const auto axes = parseSweeps(options.sweeps);
   if (!axes.empty() && demos.size() != 1)
     throw ParamError("--sweep: give one scene to sweep (got " + std::to_string(demos.size()) + ")");
@@ -306,12 +305,10 @@ std::vector<DemoResult> renderTiledDemos(const std::vector<const DemoInfo*>& dem
                      " tile(s)" + (grid.stripHeight ? " and the plots" : "") +
                      " (each needs at least 32 x 32 pixels)");
   const Assets assets = Assets::locate();
-  render::installInterruptHandlers();
-  render::ContextOptions contextOptions{grid.tileWidth, grid.tileHeight, options.samples};
-  contextOptions.backend = options.gl;
-  render::OffscreenContext context(contextOptions);
-  render::Renderer renderer(context, options.shaders.empty() ? locateShaders() : options.shaders);
-  preloadTextures(renderer, assets);
+  render::ContextOptions size{grid.tileWidth, grid.tileHeight, options.samples};
+  size.backend = options.gl;
+  GlSession gl(size, options.shaders, assets, options.quality);
+  render::Renderer& renderer = gl.renderer();
   // Before any file is written: every tile built, its first frame drawn, its plots checked.
   for (auto& run : runs) {
     const DemoInfo& info = *run.info;

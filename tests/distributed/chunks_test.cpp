@@ -86,6 +86,23 @@ TEST_F(Chunks, TwoChunksJoinedAreTheSingleRenderFrameForFrame) {
   EXPECT_EQ(last, hashAt(299));
 }
 
+// A chunk is a piece of the same run at every quality: draft's samples, sprites and encoder
+// preset too (chunks used to render draft at final's settings).
+TEST(ChunkQuality, DraftChunksJoinedAreTheDraftRender) {
+  const fs::path root = opensim::testing::freshFolder("chunk_draft");
+  const std::string draft = " --quality draft --seconds 2" + kSize + "--out " + root.string();
+  ASSERT_EQ(run("-q render fireworks" + draft).exitCode, 0);
+  for (const char* range : {"0:30", "30:60"}) {
+    const auto r = run("-q render fireworks --frames " + std::string(range) + draft);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+  }
+  const auto c = run("concat " + (root / "joined.mp4").string() + " " +
+                     (root / "fireworks-frames-000000-000030.mp4").string() + " " +
+                     (root / "fireworks-frames-000030-000060.mp4").string());
+  ASSERT_EQ(c.exitCode, 0) << c.output;
+  opensim::testing::expectSameFrames(root / "joined.mp4", root / "fireworks" / "fireworks.mp4", 60);
+}
+
 TEST_F(Chunks, ASecondChunkStartsFromTheFirstsCheckpointWithoutReplaying) {
   const fs::path out = root / "checkpointed";
   const auto a =
