@@ -60,8 +60,8 @@ std::vector<std::string> settingsOf(const DemoInfo& info, const RenderOptions& o
 // demo may draw one only late in its timeline).
 class GlSession {
  public:
-  GlSession(render::ContextOptions size, const std::filesystem::path& shaders,
-            const Assets& assets, render::Quality quality = render::Quality::Final);
+  GlSession(render::ContextOptions size, const std::filesystem::path& shaders, const Assets& assets,
+            render::Quality quality = render::Quality::Final);
   render::Renderer& renderer() { return renderer_; }
 
  private:
