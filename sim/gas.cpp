@@ -1,7 +1,9 @@
 #include "sim/gas.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace opensim::sim {
 
@@ -89,6 +91,26 @@ double kineticTemperature(const ParticleSystem& system) {
   for (int i = 0; i < system.size(); ++i)
     sum += system.mass(i) * system.velocities().col(i).squaredNorm();
   return system.size() == 0 ? 0 : sum / (3.0 * system.size());
+}
+
+double maxwellSpeedCdf(double v, double a) {
+  const double z = v / a;
+  return std::erf(z / std::sqrt(2.0)) - std::sqrt(2 / M_PI) * z * std::exp(-z * z / 2);
+}
+
+double maxwellDistance(const ParticleSystem& system) {
+  if (system.size() == 0) return 0;
+  std::vector<double> speeds(size_t(system.size()));
+  for (int i = 0; i < system.size(); ++i) speeds[size_t(i)] = system.velocity(i).norm();
+  std::sort(speeds.begin(), speeds.end());
+  const double a = std::sqrt(kineticTemperature(system) / system.mass(0));
+  const double n = double(speeds.size());
+  double d = 0;
+  for (size_t i = 0; i < speeds.size(); ++i) {
+    const double f = maxwellSpeedCdf(speeds[i], a);
+    d = std::max({d, std::abs(f - double(i) / n), std::abs(f - double(i + 1) / n)});
+  }
+  return d;
 }
 
 }  // namespace opensim::sim

@@ -56,4 +56,10 @@ class GasBox {
 // mass-weighted: k T = sum m |v|^2 / (3 n).
 double kineticTemperature(const ParticleSystem& system);
 
+// The Maxwell-Boltzmann speed distribution's CDF at speed v, for k T / m = a^2.
+double maxwellSpeedCdf(double v, double a);
+// The Kolmogorov-Smirnov distance of the speeds from Maxwell-Boltzmann at the gas's own
+// temperature (equal masses: k T / m = <|v|^2> / 3): the largest gap between the two CDFs.
+double maxwellDistance(const ParticleSystem& system);
+
 }  // namespace opensim::sim

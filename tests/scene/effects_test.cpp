@@ -40,28 +40,6 @@ double param(const scene::Scene& s, const std::string& name) {
 
 // ---- gases --------------------------------------------------------------------------------
 
-// Maxwell-Boltzmann speed CDF for k T / m = a^2.
-double maxwellCdf(double v, double a) {
-  const double z = v / a;
-  return std::erf(z / std::sqrt(2.0)) - std::sqrt(2 / M_PI) * z * std::exp(-z * z / 2);
-}
-
-// The Kolmogorov-Smirnov distance of the speeds from Maxwell-Boltzmann at the gas's own
-// temperature (equal masses: k T / m = <v^2> / 3).
-double ksDistance(const sim::ParticleSystem& ps) {
-  std::vector<double> speeds(size_t(ps.size()));
-  for (int i = 0; i < ps.size(); ++i) speeds[size_t(i)] = ps.velocity(i).norm();
-  std::sort(speeds.begin(), speeds.end());
-  const double a = std::sqrt(sim::kineticTemperature(ps) / ps.mass(0));
-  const double n = double(speeds.size());
-  double d = 0;
-  for (size_t i = 0; i < speeds.size(); ++i) {
-    const double f = maxwellCdf(speeds[i], a);
-    d = std::max({d, std::abs(f - double(i) / n), std::abs(f - double(i + 1) / n)});
-  }
-  return d;
-}
-
 TEST(Gases, OneSpeedRelaxesToMaxwellBoltzmannAndTheWallsFeelNkTOverV) {
   auto b = buildScene("gases");
   auto& sim = b->sim;
@@ -69,7 +47,7 @@ TEST(Gases, OneSpeedRelaxesToMaxwellBoltzmannAndTheWallsFeelNkTOverV) {
   const double n = ps.size(), side = param(b->scene, "side"), radius = param(b->scene, "radius");
   const double critical = 1.628 / std::sqrt(n);  // Kolmogorov-Smirnov at the 1 % level
   const double kT = sim::kineticTemperature(ps);
-  EXPECT_GT(ksDistance(ps), 10 * critical);  // one speed: far from Maxwell-Boltzmann
+  EXPECT_GT(sim::maxwellDistance(ps), 10 * critical);  // one speed: far from Maxwell-Boltzmann
 
   // 20 s: about 19 collisions a molecule. The walls' momentum: 2 m |v_n| a bounce (m (in +
   // out) normal speed), over the box's six faces and the time.
@@ -81,7 +59,7 @@ TEST(Gases, OneSpeedRelaxesToMaxwellBoltzmannAndTheWallsFeelNkTOverV) {
     for (const auto& c : sim.lastContacts())
       impulse += ps.mass(c.particle) * (c.speedIn + c.speedOut);
   }
-  EXPECT_LT(ksDistance(ps), critical);
+  EXPECT_LT(sim::maxwellDistance(ps), critical);
   EXPECT_NEAR(sim::kineticTemperature(ps), kT, 1e-9 * kT);  // elastic walls and collisions
 
   const double volume = side * side * side, area = 6 * side * side;

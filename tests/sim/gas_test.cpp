@@ -21,28 +21,6 @@ void drift(ParticleSystem& ps, GasBox& box, double dt, int steps) {
   }
 }
 
-// Maxwell-Boltzmann speed CDF for k T / m = a^2.
-double maxwellCdf(double v, double a) {
-  const double z = v / a;
-  return std::erf(z / std::sqrt(2.0)) - std::sqrt(2 / M_PI) * z * std::exp(-z * z / 2);
-}
-
-// The Kolmogorov-Smirnov distance of the speeds from Maxwell-Boltzmann at the gas's own
-// temperature.
-double ksDistance(const ParticleSystem& ps) {
-  std::vector<double> speeds(size_t(ps.size()));
-  for (int i = 0; i < ps.size(); ++i) speeds[size_t(i)] = ps.velocity(i).norm();
-  std::sort(speeds.begin(), speeds.end());
-  const double a = std::sqrt(kineticTemperature(ps));  // unit masses
-  const double n = double(speeds.size());
-  double d = 0;
-  for (size_t i = 0; i < speeds.size(); ++i) {
-    const double f = maxwellCdf(speeds[i], a);
-    d = std::max({d, std::abs(f - double(i) / n), std::abs(f - double(i + 1) / n)});
-  }
-  return d;
-}
-
 TEST(Gas, ContactsRelaxOneSpeedToMaxwellBoltzmann) {
   const int n = 2000;
   const double critical = 1.628 / std::sqrt(double(n));  // KS at the 1 % level
@@ -52,10 +30,10 @@ TEST(Gas, ContactsRelaxOneSpeedToMaxwellBoltzmann) {
     for (int i = 0; i < n; ++i) ps.add(rng.inBox({0, 0, 0}, {1, 1, 1}), rng.onSphere());
     GasBox box({0, 0, 0}, {1, 1, 1}, 0.01);
     const double kT = kineticTemperature(ps);
-    EXPECT_GT(ksDistance(ps), 10 * critical);  // every speed 1: far from Maxwell-Boltzmann
-    drift(ps, box, 2e-3, 1500);                // 3 s, about 10 collisions a particle
-    EXPECT_GT(2 * box.contacts(), 8 * n);      // each particle hit about 10 times
-    EXPECT_LT(ksDistance(ps), critical) << "seed " << seed;
+    EXPECT_GT(maxwellDistance(ps), 10 * critical);  // every speed 1: far from Maxwell-Boltzmann
+    drift(ps, box, 2e-3, 1500);                     // 3 s, about 10 collisions a particle
+    EXPECT_GT(2 * box.contacts(), 8 * n);           // each particle hit about 10 times
+    EXPECT_LT(maxwellDistance(ps), critical) << "seed " << seed;
     EXPECT_NEAR(kineticTemperature(ps), kT, 1e-12 * kT);  // elastic: energy kept
   }
 }
