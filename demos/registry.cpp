@@ -14,9 +14,6 @@ namespace fs = std::filesystem;
 
 DemoInfo planetsDemo();         // 5.1.2
 DemoInfo collisionDemo();       // 5.1.4
-DemoInfo waterDemo();           // 5.2.1
-DemoInfo explosionDemo();       // 5.2.3
-DemoInfo fireworksDemo();       // 5.2.4
 DemoInfo reconstructionDemo();  // 5.3
 
 namespace {
@@ -51,10 +48,10 @@ std::deque<DemoInfo>& demos() {
         planetsDemo(),
         scene("rope"),  // 5.1.3
         collisionDemo(),
-        waterDemo(),
+        scene("water"),  // 5.2.1
         scene("fireball"),
-        explosionDemo(),
-        fireworksDemo(),
+        scene("explosion"),  // 5.2.3
+        scene("fireworks"),  // 5.2.4
         scene("cloth"),
         reconstructionDemo(),
         // New effects, scene files only: the thesis's "gases" and "flock" (in its table of

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "demos/ballistic_measure.h"
+#include "demos/checkpoint.h"
 #include "demos/error_measures.h"
 
 namespace opensim::demos {
@@ -58,6 +60,8 @@ ErrorMeasure measureOf(const scene::Scene& s) {
     m = rmsRadiusFromReference(s.accuracy.tolerance);
   } else if (s.accuracy.measure == "extent") {
     m = extentAgainstReference(s.accuracy.tolerance);
+  } else if (s.accuracy.measure == "ballistic") {
+    m = ballisticFromBirth(s.accuracy.sizeName, s.accuracy.tolerance);
   } else {
     m = deviationFromReference(
         s.accuracy.sizeName,
@@ -104,9 +108,21 @@ void SceneDemo::afterStep(double dt) {
 void SceneDemo::timeline() {
   const double t = sim_.time();
   for (const auto& apply : scene_.animations) apply(t);
-  // A hair of slack: n steps of 1/30 add up to a little under n/30.
-  while (nextEvent_ < scene_.events.size() && scene_.events[nextEvent_].time <= t + 1e-9)
-    scene_.events[nextEvent_++].fire(sim_.particles());
+  // The earliest due event first (at one time: the order written), until none is due; a
+  // repeating one comes due again `every` seconds later. A hair of slack: n steps of 1/30
+  // add up to a little under n/30.
+  for (;;) {
+    scene::TimedEvent* due = nullptr;
+    for (auto& e : scene_.events)
+      if (!e.done && e.time <= t + 1e-9 && (!due || e.time < due->time)) due = &e;
+    if (!due) return;
+    due->fire(sim_.particles());
+    due->last = t;
+    if (due->every > 0)
+      due->time += due->every;
+    else
+      due->done = true;
+  }
 }
 
 void SceneDemo::draw(DrawContext& context) const {

@@ -23,11 +23,13 @@ class SceneDemo : public ParticleDemo {
 
  protected:
   void afterStep(double dt) override;  // the emitters, keyframed values, events
+  // The emitters, the events' timeline and random streams, the trails' frames.
+  void saveExtra(StateWriter& out) const override;
+  void restoreExtra(StateReader& in) override;
 
  private:
   void timeline();  // keyframed values and due events at the current time
   scene::Scene scene_;
-  size_t nextEvent_ = 0;
   size_t historyFrames_ = 0;
   std::deque<Eigen::Matrix3Xf> history_;
 };

@@ -9,6 +9,7 @@
 #include "demos/drawing.h"
 #include "demos/field_drawing.h"
 #include "demos/scene_demo.h"
+#include "demos/water_fire_views.h"
 #include "sim/spring_system.h"
 
 namespace opensim::demos {
@@ -325,6 +326,9 @@ constexpr NamedView kViews[] = {
     {"rope-swing", ropeSwingView},
     {"charges-axis", chargesAxisView},
     {"cloth-rail", clothRailView},
+    {"water-pool", waterPoolView},            // demos/water_fire_views.cpp
+    {"explosion-cloud", explosionCloudView},  // demos/water_fire_views.cpp
+    {"volcano", volcanoView},                 // demos/water_fire_views.cpp
 };
 
 }  // namespace

@@ -21,6 +21,10 @@ const Keys& emitterKeys() {
         number("lifetime_spread", "0", 0, kInf, "s",
                "uniform: lifetime +- this; normal: standard deviation"),
         choiceOf("lifetime_distribution", {"uniform", "normal"}, "how lifetimes spread"),
+        number("aging", "1", 1e-9, kInf, "1/s",
+               "life lost per second: 1 counts lifetimes in seconds; otherwise they are in "
+               "'life units', e.g. the thesis's fireworks: lifetimes in [0, 1], 0.3 lost a "
+               "second (0.01 a frame at 30 fps)"),
         animated(keyOf("position", Type::Vec3, "[0, 0, 0]", "where the emitter is")),
         choiceOf("shape", {"point", "sphere", "box", "disc"},
                  "where about `position` particles are born (disc: in the xz plane)"),
@@ -37,6 +41,9 @@ const Keys& emitterKeys() {
         choiceOf("speed_distribution", {"uniform", "normal"}, "how speeds spread"),
         keyOf("velocity_min", Type::Vec3, "[-1, -1, -1]", "box: lowest velocity"),
         keyOf("velocity_max", Type::Vec3, "[1, 1, 1]", "box: highest velocity"),
+        keyOf("velocity_integers", Type::Bool, "false",
+              "box: whole-number components, uniform over the integers in [velocity_min, "
+              "velocity_max] (both whole), as the thesis's rand() % n - n/2"),
         number("mass", "1", 1e-12, kInf, "", "mass of every particle"),
         number("charge", "0", -kInf, kInf, "", "charge of every particle"),
         integer("seed", "1", 0, 2147483647, "random seed (same seed, same particles)"),
@@ -70,6 +77,7 @@ sim::EmitterSpec readEmitter(Reader& r, std::uint64_t stream) {
   s.lifetime = r.number("lifetime");
   s.lifetimeSpread = r.number("lifetime_spread");
   s.lifetimeDistribution = spreadOf(r.text("lifetime_distribution"));
+  s.aging = r.number("aging");
   s.position = r.vec3Track("position");
   const std::string shape = r.text("shape");
   s.shape = shape == "sphere" ? sim::EmitterSpec::Shape::Sphere
@@ -92,6 +100,14 @@ sim::EmitterSpec readEmitter(Reader& r, std::uint64_t stream) {
   s.velocityMax = r.vec3("velocity_max");
   if ((s.velocityMax - s.velocityMin).minCoeff() < 0)
     r.error("velocity_max", "below velocity_min in some component");
+  s.integerVelocity = r.flag("velocity_integers");
+  const auto whole = [](const Eigen::Vector3d& v) {
+    return (v.array() == v.array().floor()).all() && v.cwiseAbs().maxCoeff() < 1e15;
+  };
+  if (s.integerVelocity && !whole(s.velocityMin))
+    r.error("velocity_min", "velocity_integers needs whole numbers (below 1e15)");
+  if (s.integerVelocity && !whole(s.velocityMax))
+    r.error("velocity_max", "velocity_integers needs whole numbers (below 1e15)");
   s.mass = r.number("mass");
   s.charge = r.number("charge");
   s.seed = std::uint64_t(r.integer("seed"));

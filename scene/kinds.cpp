@@ -1,6 +1,7 @@
 // The one table per named section: what `kind = "..."` may say, its keys, and how it is built.
 #include "scene/kinds.h"
 
+#include <array>
 #include <cmath>
 
 #include "io/mesh_io.h"
@@ -145,6 +146,22 @@ void randomSet(Reader& r, Build& b) {
   addSet(r, b, x, {}, {}, v);
 }
 
+// The vertices on a mesh's border: the ends of edges that only one triangle has.
+std::vector<int> borderVertices(const sim::Mesh& mesh) {
+  std::map<std::array<int, 2>, int> uses;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      ++uses[{std::min(t[size_t(k)], t[size_t((k + 1) % 3)]),
+              std::max(t[size_t(k)], t[size_t((k + 1) % 3)])}];
+  std::vector<char> border(size_t(mesh.vertexCount()), 0);
+  for (const auto& [edge, count] : uses)
+    if (count == 1) border[size_t(edge[0])] = border[size_t(edge[1])] = 1;
+  std::vector<int> out;
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+    if (border[size_t(v)]) out.push_back(v);
+  return out;
+}
+
 // A particle per vertex of a mesh file, in the file's vertex order.
 void meshSet(Reader& r, Build& b) {
   const std::string name = r.text("file");
@@ -157,7 +174,10 @@ void meshSet(Reader& r, Build& b) {
       return;
     }
     addSet(r, b, mesh->vertices);
-    b.sets[r.path().substr(r.path().find('.') + 1)].mesh = mesh;
+    SetRange& set = b.sets[r.path().substr(r.path().find('.') + 1)];
+    set.mesh = mesh;
+    if (r.flag("pin_border"))
+      for (int v : borderVertices(*mesh)) b.sim.particles().block(set.first + v);
   } catch (const std::exception& e) {
     r.error("file", e.what());
   }
@@ -436,7 +456,10 @@ const std::vector<KindEntry>& setKinds() {
         "a particle per vertex of a mesh file (assimp: ASE, OBJ, ...)",
         {keyOf("file", Type::String, kRequired,
                "mesh file, beside the scene or in the assets folder"),
-         integer("vertices", "0", 0, 1e8, "expected vertex count (0: any)")}},
+         integer("vertices", "0", 0, 1e8, "expected vertex count (0: any)"),
+         keyOf("pin_border", Type::Bool, "false",
+               "block every vertex on the mesh's border (edges of one triangle only): a "
+               "membrane held by its rim")}},
        meshSet},
   };
   return kinds;

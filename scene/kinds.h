@@ -5,12 +5,14 @@
 
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <vector>
 
 #include "scene/reader.h"
 #include "sim/mesh.h"
+#include "sim/random.h"
 #include "sim/simulation.h"
 #include "sim/spring.h"
 #include "sim/voxel_grid.h"
@@ -23,10 +25,16 @@ struct SetRange {
   std::shared_ptr<sim::Mesh> mesh;  // the mesh a `mesh` set was built from (for surfaces)
 };
 
-// Something that happens once at `time` (an [events.NAME] entry).
+// Something that happens at `time` (an [events.NAME] entry), once or again every `every` s.
 struct TimedEvent {
-  double time = 0;
+  double time = 0;  // the next time it happens
   std::function<void(sim::ParticleSystem&)> fire;
+  double every = 0;  // 0: once
+  std::string kind;
+  std::shared_ptr<sim::Random> random;  // the stream it draws from, if any (checkpoints)
+  Eigen::Vector3d velocityMax = Eigen::Vector3d::Zero();   // scatter: the largest velocity given
+  double last = std::numeric_limits<double>::quiet_NaN();  // when it last happened (NaN: not yet)
+  bool done = false;                                       // a single event that has happened
 };
 
 // A collider as the generic view draws it: a box's edges, or a mesh's surface.

@@ -19,6 +19,11 @@ const char* tomlTypeName(const toml::node& n) {
   return "a date/time";
 }
 
+// Whole parts, beside muParser's own functions: integer draws halve counts (rand() % n - n/2).
+double floorOf(double v) {
+  return std::floor(v);
+}
+
 }  // namespace
 
 Place placeOf(const toml::node& node) {
@@ -78,6 +83,7 @@ bool Reader::toNumber(const std::string& key, const toml::node& n, double& out) 
     try {
       mu::Parser parser;
       for (auto& [name, value] : context_.params) parser.DefineVar(name, &value);
+      parser.DefineFun("floor", floorOf);
       parser.SetExpr(text->get());
       out = parser.Eval();
       return true;

@@ -174,7 +174,9 @@ const std::vector<TableSpec>& tables() {
       {"look",
        "how the scene is drawn",
        false,
-       {choiceOf("view", {"orbit", "rope-swing", "charges-axis", "cloth-rail"},
+       {choiceOf("view",
+                 {"orbit", "rope-swing", "charges-axis", "cloth-rail", "water-pool",
+                  "explosion-cloud", "volcano"},
                  "the view: 'orbit' draws every set by its style under an orbiting camera; others "
                  "are named components"),
         number("size", "100", 1e-9, kInf, "length",
@@ -206,12 +208,14 @@ const std::vector<TableSpec>& tables() {
       {"accuracy",
        "how the scene measures its error (`--tolerance`, `opensim bench demos`)",
        false,
-       {choiceOf("measure", {"deviation", "rms-radius", "extent"},
+       {choiceOf("measure", {"deviation", "rms-radius", "extent", "ballistic"},
                  "deviation: max particle distance from a fine RK4 run, divided by look.size; "
                  "rms-radius: the RMS distance from the origin against the fine run's, "
                  "relatively (a chaotic cloud's size); extent (chaotic scenes): the relative "
                  "difference of the RMS distance of the particles from their centroid, run "
-                 "against that fine run"),
+                 "against that fine run; ballistic (no reference run): the largest distance of "
+                 "an emitter's living particle from its exact parabola since its birth under "
+                 "the scene's weight forces, divided by look.size"),
         keyOf("size_name", Type::String, "the scene's size", "what look.size is, for reports"),
         number("tolerance", "0.001", 1e-12, 1, "", "the error the default solver keeps")},
        {}},

@@ -13,6 +13,9 @@ Emitter::Emitter(ParticleSystem& ps, EmitterSpec spec)
   first_ = ps.size();
   alive_.assign(size_t(spec_.capacity), 0);
   life_.assign(size_t(spec_.capacity), 0);
+  bornAt_.assign(size_t(spec_.capacity), now);
+  bornPosition_.assign(size_t(spec_.capacity), Eigen::Vector3d::Zero());
+  bornVelocity_.assign(size_t(spec_.capacity), Eigen::Vector3d::Zero());
   for (int k = spec_.capacity - 1; k >= 0; --k) free_.push_back(k);
   const Eigen::Vector3d at = spec_.position.at(now);
   for (int k = 0; k < spec_.capacity; ++k) {
@@ -54,7 +57,14 @@ void Emitter::emit(ParticleSystem& ps, int k, double birth, double now) {
     }
   }
   Eigen::Vector3d v;
-  if (spec_.velocity == EmitterSpec::Velocity::Box) {
+  if (spec_.velocity == EmitterSpec::Velocity::Box && spec_.integerVelocity) {
+    const auto whole = [&](int axis) {
+      return double(random_.uniformInt(std::int64_t(spec_.velocityMin[axis]),
+                                       std::int64_t(spec_.velocityMax[axis])));
+    };
+    const double vx = whole(0), vy = whole(1), vz = whole(2);  // drawn x, y, z in turn
+    v = {vx, vy, vz};
+  } else if (spec_.velocity == EmitterSpec::Velocity::Box) {
     v = random_.inBox(spec_.velocityMin, spec_.velocityMax);
   } else {
     const Eigen::Vector3d dir = spec_.velocity == EmitterSpec::Velocity::Cone
@@ -65,12 +75,16 @@ void Emitter::emit(ParticleSystem& ps, int k, double birth, double now) {
   const double life =
       std::max(0.0, draw(spec_.lifetime, spec_.lifetimeSpread, spec_.lifetimeDistribution));
   const double age = now - birth;
+  const Eigen::Vector3d from = spec_.position.at(birth) + offset;
   ps.unblock(i);
-  ps.setPosition(i, spec_.position.at(birth) + offset + age * v);
+  ps.setPosition(i, from + age * v);
   ps.setVelocity(i, v);
-  ps.setLifetime(i, life - age);
+  ps.setLifetime(i, life - spec_.aging * age);
   life_[size_t(k)] = life;
   alive_[size_t(k)] = 1;
+  bornAt_[size_t(k)] = birth;
+  bornPosition_[size_t(k)] = from;
+  bornVelocity_[size_t(k)] = v;
   ++born_;
 }
 
@@ -88,7 +102,7 @@ void Emitter::update(ParticleSystem& ps, double dt) {
   for (int k = 0; k < spec_.capacity; ++k) {
     if (!alive_[size_t(k)]) continue;
     const int i = first_ + k;
-    ps.setLifetime(i, ps.lifetime(i) - dt);
+    ps.setLifetime(i, ps.lifetime(i) - spec_.aging * dt);
     if (ps.lifetime(i) > 0) continue;
     if (spec_.respawn && emitting(now)) {
       emit(ps, k, now, now);
@@ -115,6 +129,28 @@ void Emitter::update(ParticleSystem& ps, double dt) {
     free_.pop_back();
     emit(ps, k, lo + (double(b) + 0.5) / double(births) * (hi - lo), now);
   }
+}
+
+EmitterState Emitter::state() const {
+  return {random_.state(), alive_, life_, bornAt_,    bornPosition_,
+          bornVelocity_,   free_,  owed_, burstDone_, born_};
+}
+
+void Emitter::setState(const EmitterState& s) {
+  const size_t n = size_t(spec_.capacity);
+  if (s.alive.size() != n || s.life.size() != n || s.bornAt.size() != n ||
+      s.bornPosition.size() != n || s.bornVelocity.size() != n || s.free.size() > n)
+    throw std::invalid_argument("emitter: a state for another pool size");
+  random_.setState(s.random);
+  alive_ = s.alive;
+  life_ = s.life;
+  bornAt_ = s.bornAt;
+  bornPosition_ = s.bornPosition;
+  bornVelocity_ = s.bornVelocity;
+  free_ = s.free;
+  owed_ = s.owed;
+  burstDone_ = s.burstDone;
+  born_ = s.born;
 }
 
 int Emitter::aliveCount() const {

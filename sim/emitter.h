@@ -28,8 +28,11 @@ struct EmitterSpec {
   double start = 0, stop = std::numeric_limits<double>::infinity();  // emission times (s)
   bool respawn = false;  // a particle that dies is born again at once (while emitting)
 
-  double lifetime = 2, lifetimeSpread = 0;  // s
+  double lifetime = 2, lifetimeSpread = 0;  // s (in life units when aging != 1)
   Spread lifetimeDistribution = Spread::Uniform;
+  // Life lost per second: 1 counts lifetimes in seconds; the thesis's fireworks count a
+  // life of [0, 1] "units" falling 0.01 a frame, 0.3 a second at 30 fps (thesis 5.2.4).
+  double aging = 1;
 
   Keyframes<Eigen::Vector3d> position{Eigen::Vector3d::Zero()};
   enum class Shape { Point, Sphere, Box, Disc } shape = Shape::Point;
@@ -43,9 +46,25 @@ struct EmitterSpec {
   Spread speedDistribution = Spread::Uniform;
   Eigen::Vector3d velocityMin = -Eigen::Vector3d::Ones(),
                   velocityMax = Eigen::Vector3d::Ones();  // box
+  // box: whole-number components, uniform over the integers in [min, max] (the thesis's
+  // rand() % n - n/2); min and max must be whole.
+  bool integerVelocity = false;
 
   double mass = 1, charge = 0;
   std::uint64_t seed = 1, stream = 0;
+};
+
+// Everything an emitter changes while it runs (checkpoints): its random stream, which pool
+// slots live and since when, the births owed.
+struct EmitterState {
+  Random::State random{};
+  std::vector<std::uint8_t> alive;
+  std::vector<double> life, bornAt;  // per slot: whole lifetime, birth time
+  std::vector<Eigen::Vector3d> bornPosition, bornVelocity;
+  std::vector<int> free;
+  double owed = 0;
+  bool burstDone = false;
+  long long born = 0;
 };
 
 class Emitter {
@@ -67,6 +86,15 @@ class Emitter {
   double ageFraction(const ParticleSystem& ps, int k) const;
   long long born() const { return born_; }
   const EmitterSpec& spec() const { return spec_; }
+  // Where and when slot k's particle was last born, and with what velocity (its exact path
+  // from there is what a ballistic error measure compares against).
+  double bornAt(int k) const { return bornAt_[size_t(k)]; }
+  const Eigen::Vector3d& bornPosition(int k) const { return bornPosition_[size_t(k)]; }
+  const Eigen::Vector3d& bornVelocity(int k) const { return bornVelocity_[size_t(k)]; }
+
+  EmitterState state() const;
+  // Throws std::invalid_argument for a state of another pool size.
+  void setState(const EmitterState& state);
 
  private:
   void emit(ParticleSystem& ps, int k, double birth, double now);
@@ -83,6 +111,8 @@ class Emitter {
   double owed_ = 0;           // births owed but not yet whole
   bool burstDone_ = false;
   long long born_ = 0;
+  std::vector<double> bornAt_;  // each slot's last birth
+  std::vector<Eigen::Vector3d> bornPosition_, bornVelocity_;
 };
 
 }  // namespace opensim::sim

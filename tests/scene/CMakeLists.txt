@@ -2,7 +2,7 @@
 # its doc, the scene files in scenes/, and the scene commands run as a user would.
 find_package(nlohmann_json REQUIRED)
 add_executable(opensim_scene_tests emitters_test.cpp scene_files_test.cpp commands_test.cpp
-  thesis_listing_test.cpp effects_test.cpp)
+  thesis_listing_test.cpp effects_test.cpp thesis_listing_5_2_test.cpp)
 target_link_libraries(opensim_scene_tests PRIVATE opensim::app opensim::scenes nlohmann_json::nlohmann_json
                       GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_scene_tests PRIVATE
