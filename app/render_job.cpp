@@ -18,6 +18,7 @@
 #include "render/interrupt.h"
 #include "render/mp4_writer.h"
 #include "render/renderer.h"
+#include "sim/task_pool.h"
 
 namespace opensim::demos {
 namespace fs = std::filesystem;
@@ -202,6 +203,7 @@ std::vector<DemoResult> renderDemos(const std::vector<const DemoInfo*>& demos,
   render::OffscreenContext context(contextOptions);
   render::Renderer renderer(context, options.shaders.empty() ? locateShaders() : options.shaders);
   renderer.setPointSprites(quality.pointSprites);
+  renderer.setSplatThreads(sim::threadCount());  // OPENSIM_THREADS, as the simulation's
   const Overlays none;
   // Before any file is written: load every texture (a demo may draw one only late in its
   // timeline), build every demo and draw its first frame, so a bad parameter, a missing or

@@ -89,7 +89,8 @@ void drawSet(render::Renderer& r, const SceneDemo& demo, const scene::SetLook& s
     } else {
       const render::Texture* texture = set.texture.empty() ? nullptr : &r.texture(set.texture);
       r.drawSprites(centres[g], colours[g], float(factor * set.size), texture,
-                    set.additive ? render::Blend::Additive : render::Blend::Alpha);
+                    set.additive ? render::Blend::Additive : render::Blend::Alpha,
+                    render::parseSpritePath(demo.scene().look.sprites));
     }
   }
 }

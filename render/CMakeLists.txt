@@ -26,9 +26,11 @@ add_library(opensim_render
   quality.cpp
   renderer.cpp
   renderer_draw.cpp
+  renderer_splat.cpp
   renderer_sprites.cpp
   renderer_text.cpp
   shader_program.cpp
+  sprite_splat.cpp
   texture.cpp
   video_encoder.cpp
 )

@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "render/renderer_impl.h"
 
@@ -52,11 +54,15 @@ Renderer::Renderer(OffscreenContext& context, const std::filesystem::path& shade
   impl_->pointSprite = load("point_sprite.vert", "point_sprite.frag");
   impl_->line = load("line.vert", "flat.frag");
   impl_->text = load("glyph.vert", "glyph.frag");
+  impl_->splatComposite = load("splat.vert", "splat.frag");
   impl_->createBuffers();
   impl_->softSpot = std::make_unique<Texture>(softSpotImage(64));
 }
 
 Renderer::~Renderer() = default;
+
+Renderer::Impl::Impl(OffscreenContext& c)
+    : context(c), splatter(int(std::max(1u, std::thread::hardware_concurrency()))) {}
 
 Renderer::Impl::~Impl() {
   context.makeCurrent();
@@ -68,6 +74,7 @@ Renderer::Impl::~Impl() {
       spriteColours,     lineEndpoints,    textVertices,     textIndices};
   glDeleteVertexArrays(static_cast<GLsizei>(std::size(vaos)), vaos);
   if (rawSampler) glDeleteSamplers(1, &rawSampler);
+  if (splatTexture) glDeleteTextures(1, &splatTexture);
   if (backgroundFbo) glDeleteFramebuffers(1, &backgroundFbo);
   if (backgroundColor) glDeleteRenderbuffers(1, &backgroundColor);
   glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);

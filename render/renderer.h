@@ -16,6 +16,7 @@
 #include "render/camera.h"
 #include "render/context.h"
 #include "render/error.h"
+#include "render/sprite_splat.h"
 #include "render/texture.h"
 
 namespace opensim::render {
@@ -80,8 +81,11 @@ class Renderer {
   void drawPoints(std::span<const Vec3f> centres, float pixelSize, const Color& color);
   // Camera-facing squares of side `size` (world units), one instanced draw call.
   // colours: one per sprite, or a single colour for all. tex nullptr = softSpot().
+  // Additive sprites go through the CPU splatter (render/sprite_splat.h) when `path` says
+  // so, or by kSplatRule when it is Auto; the result is composited here, in painter's order.
+  // The splatted ones are not depth tested (they are drawn over opaque geometry).
   void drawSprites(std::span<const Vec3f> centres, std::span<const Color> colours, float size,
-                   const Texture* tex, Blend blend);
+                   const Texture* tex, Blend blend, SpritePath path = SpritePath::Auto);
   void drawLines(std::span<const Vec3f> endpoints /* pairs */, const Color& color,
                  float widthPixels = 2);
   // Shaft from each origin to origin + scale * vector, with a head; zero vectors are skipped.
@@ -109,6 +113,9 @@ class Renderer {
   // Draft quality (render/quality.h): drawSprites draws GL points, square on screen, instead
   // of camera-facing quads. Off by default.
   void setPointSprites(bool on);
+  // Threads of the sprite splatter (>= 1; default: the machine's hardware threads). The
+  // frames are the same bytes for any number.
+  void setSplatThreads(int threads);
 
   // Test hook: the view-projection matrix of the current frame.
   Eigen::Matrix4f viewProjection() const;

@@ -17,7 +17,8 @@ struct GlyphAtlas;  // renderer_text.cpp
 
 struct Renderer::Impl {
   OffscreenContext& context;
-  std::unique_ptr<ShaderProgram> background, mesh, sphere, sprite, line, text, pointSprite;
+  std::unique_ptr<ShaderProgram> background, mesh, sphere, sprite, line, text, pointSprite,
+      splatComposite;
   bool pointSprites = false;  // setPointSprites
   std::map<std::string, std::unique_ptr<Texture>> textures;
   std::unique_ptr<Texture> softSpot;
@@ -36,6 +37,13 @@ struct Renderer::Impl {
   GLsizei textIndexCapacity = 0;
   std::shared_ptr<GlyphAtlas> glyphs;  // made on the first drawText
 
+  // The CPU splat path (renderer_splat.cpp): the splatter, its frame-sized buffer and the
+  // texture it is composited from, and each sprite texture's mip levels read back from GL.
+  SpriteSplatter splatter;
+  image::Image splatBuffer;
+  GLuint splatTexture = 0;
+  std::map<std::uint64_t, MipChain> mipChains;  // by Texture::serial()
+
   // The background gradient, painted once into its own buffer and copied every frame.
   GLuint backgroundFbo = 0, backgroundColor = 0;
   bool backgroundPainted = false;
@@ -48,7 +56,7 @@ struct Renderer::Impl {
   Light light;
   Eigen::Matrix4f view = Eigen::Matrix4f::Identity(), projection = view, viewProjection = view;
 
-  explicit Impl(OffscreenContext& c) : context(c) {}
+  explicit Impl(OffscreenContext& c);
   ~Impl();
   void createBuffers();
   void requireFrame(const char* call) const;
@@ -58,6 +66,13 @@ struct Renderer::Impl {
   void setLighting(ShaderProgram& program, const Material& material);
   void applyBlend(Blend blend);
   void paintBackground(const Background& colours);
+  void drawSpritesGl(std::span<const Vec3f> centres, std::span<const Color> colours, float size,
+                     const Texture* tex, Blend blend);
+  // Splats the additive sprites of projected side <= maxPixels, composites them into the
+  // frame, and returns the indices of the rest.
+  std::vector<std::uint32_t> splatSprites(std::span<const Vec3f> centres,
+                                          std::span<const Color> colours, float size,
+                                          const Texture& tex, float maxPixels);
 };
 
 // Streams data into a buffer object (orphaning the old storage, so no stall on llvmpipe).

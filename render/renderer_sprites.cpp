@@ -1,6 +1,7 @@
 // Instanced screen-facing geometry: sprites, points, lines and arrows.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "render/renderer_impl.h"
@@ -17,7 +18,7 @@ void requireFiniteWidth(float w, const char* call) {
 }  // namespace
 
 void Renderer::drawSprites(std::span<const Vec3f> centres, std::span<const Color> colours,
-                           float size, const Texture* tex, Blend blend) {
+                           float size, const Texture* tex, Blend blend, SpritePath path) {
   Impl& s = *impl_;
   s.requireFrame("drawSprites");
   requireFinite(centres, "drawSprites", "centre");
@@ -29,7 +30,29 @@ void Renderer::drawSprites(std::span<const Vec3f> centres, std::span<const Color
     throw RenderError("drawSprites: size " + std::to_string(size) + ", expected > 0");
   }
   if (centres.empty()) return;
+  const bool splat = blend == Blend::Additive && path != SpritePath::Gl &&
+                     (path == SpritePath::Splat || centres.size() >= kSplatRule.minCount);
+  if (!splat) return s.drawSpritesGl(centres, colours, size, tex, blend);
+  const float maxPixels =
+      path == SpritePath::Splat ? std::numeric_limits<float>::infinity() : kSplatRule.maxPixels;
+  const std::vector<std::uint32_t> left =
+      s.splatSprites(centres, colours, size, tex ? *tex : *s.softSpot, maxPixels);
+  if (left.empty()) return;
+  std::vector<Vec3f> bigCentres;
+  std::vector<Color> bigColours;
+  bigCentres.reserve(left.size());
+  for (std::uint32_t i : left) bigCentres.push_back(centres[i]);
+  if (colours.size() == 1) {
+    bigColours.push_back(colours[0]);
+  } else {
+    for (std::uint32_t i : left) bigColours.push_back(colours[i]);
+  }
+  s.drawSpritesGl(bigCentres, bigColours, size, tex, blend);
+}
 
+void Renderer::Impl::drawSpritesGl(std::span<const Vec3f> centres, std::span<const Color> colours,
+                                   float size, const Texture* tex, Blend blend) {
+  Impl& s = *this;
   glBindVertexArray(s.spriteVao);
   if (blend == Blend::Alpha) {
     // Back to front along the view direction, so nearer sprites blend over farther ones.
@@ -67,7 +90,7 @@ void Renderer::drawSprites(std::span<const Vec3f> centres, std::span<const Color
     ShaderProgram& p = *s.pointSprite;
     p.use();
     p.set("viewProjection", s.viewProjection);
-    p.set("pixelsPerUnit", s.projection(1, 1) * 0.5f * static_cast<float>(height()));
+    p.set("pixelsPerUnit", s.projection(1, 1) * 0.5f * static_cast<float>(s.context.height()));
     p.set("size", size);
     p.set("tex", 0);
     glActiveTexture(GL_TEXTURE0);

@@ -1,13 +1,17 @@
 #include "render/texture.h"
 
+#include <atomic>
 #include <utility>
 
 #include "render/gl.h"
 
 namespace opensim::render {
+namespace {
+std::atomic<std::uint64_t> nextSerial{1};
+}  // namespace
 
 Texture::Texture(const image::Image& pixels, bool srgb)
-    : width_(pixels.width), height_(pixels.height) {
+    : width_(pixels.width), height_(pixels.height), serial_(nextSerial++) {
   if (pixels.empty() ||
       pixels.rgba.size() != static_cast<size_t>(pixels.width) * pixels.height * 4) {
     throw RenderError("texture: image of " + std::to_string(pixels.width) + "x" +
@@ -55,7 +59,10 @@ Texture::~Texture() {
 }
 
 Texture::Texture(Texture&& other) noexcept
-    : name_(std::exchange(other.name_, 0)), width_(other.width_), height_(other.height_) {}
+    : name_(std::exchange(other.name_, 0)),
+      width_(other.width_),
+      height_(other.height_),
+      serial_(std::exchange(other.serial_, 0)) {}
 
 Texture& Texture::operator=(Texture&& other) noexcept {
   if (this != &other) {
@@ -63,6 +70,7 @@ Texture& Texture::operator=(Texture&& other) noexcept {
     name_ = std::exchange(other.name_, 0);
     width_ = other.width_;
     height_ = other.height_;
+    serial_ = std::exchange(other.serial_, 0);
   }
   return *this;
 }

@@ -1,6 +1,7 @@
 // A 2D GL texture with mipmaps (trilinear filtering, repeat wrap). Needs a current context.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 
 #include "image/image.h"
@@ -24,11 +25,15 @@ class Texture {
   int width() const { return width_; }
   int height() const { return height_; }
   unsigned glName() const { return name_; }
+  // Unique to this texture in the process (GL names are reused after a delete): the key of
+  // what is cached about it, such as the splatter's copy of its mip levels.
+  std::uint64_t serial() const { return serial_; }
 
  private:
   unsigned name_ = 0;
   int width_ = 0;
   int height_ = 0;
+  std::uint64_t serial_ = 0;
 };
 
 }  // namespace opensim::render

@@ -369,6 +369,7 @@ Scene SceneSource::build(sim::Simulation& sim, const fs::path& assets) const {
   l.groundY = look.number("ground_y");
   l.overlayScale = look.number("overlay_scale");
   l.fieldArrow = look.number("field_arrow");
+  l.sprites = look.text("sprites");
   l.background = look.color("background");
   l.backgroundBottom =
       look.has("background_bottom") ? look.color("background_bottom") : l.background;

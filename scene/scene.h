@@ -53,6 +53,7 @@ struct Look {
   double groundY = 0;
   double overlayScale = 0, fieldArrow = 0;  // 0: from size, from the cells
   Eigen::Vector4d background{0, 0, 0, 1}, backgroundBottom{0, 0, 0, 1};
+  std::string sprites = "auto";  // how additive sprites are drawn: auto, gl, splat
 };
 
 struct Accuracy {

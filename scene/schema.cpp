@@ -201,7 +201,11 @@ const std::vector<TableSpec>& tables() {
         keyOf("background", Type::Color, "[0.08, 0.09, 0.12, 1]",
               "orbit: background colour (the top, when background_bottom is given)"),
         keyOf("background_bottom", Type::Color, "[0.08, 0.09, 0.12, 1]",
-              "orbit: the bottom of a vertical gradient (default: `background`)")},
+              "orbit: the bottom of a vertical gradient (default: `background`)"),
+        choiceOf("sprites", {"auto", "gl", "splat"},
+                 "orbit: how additive sprites are drawn: auto splats many small ones on the "
+                 "CPU and draws the rest with GL (the rule: docs/performance.md), gl and "
+                 "splat force one way")},
        {}},
       {"accuracy",
        "how the scene measures its error (`--tolerance`, `opensim bench demos`)",

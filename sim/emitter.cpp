@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/task_pool.h"
+
 namespace opensim::sim {
 
 Emitter::Emitter(ParticleSystem& ps, EmitterSpec spec)
@@ -85,17 +87,36 @@ void Emitter::park(ParticleSystem& ps, int k, double now) {
 
 void Emitter::update(ParticleSystem& ps, double dt) {
   const double now = ps.time(), before = now - dt;
-  for (int k = 0; k < spec_.capacity; ++k) {
-    if (!alive_[size_t(k)]) continue;
-    const int i = first_ + k;
-    ps.setLifetime(i, ps.lifetime(i) - dt);
-    if (ps.lifetime(i) > 0) continue;
-    if (spec_.respawn && emitting(now)) {
-      emit(ps, k, now, now);
-    } else {
-      park(ps, k, now);
+  // Ageing is each particle's own business, so it runs in fixed parts on the task pool; the
+  // dead are then born again or parked one after another in pool order, drawing from the
+  // random stream in the same order as a single loop would.
+  const int parts = (spec_.capacity + kAgeingPart - 1) / kAgeingPart;
+  dying_.resize(size_t(parts));
+  Eigen::VectorXd& lifetimes = ps.lifetimes();
+  auto age = [&](int part) {
+    std::vector<int>& dead = dying_[size_t(part)];
+    dead.clear();
+    const int end = std::min(spec_.capacity, (part + 1) * kAgeingPart);
+    for (int k = part * kAgeingPart; k < end; ++k) {
+      if (!alive_[size_t(k)]) continue;
+      double& life = lifetimes[first_ + k];
+      life -= dt;
+      if (!(life > 0)) dead.push_back(k);
     }
+  };
+  if (parts > 1) {
+    taskPool().run(parts, age);
+  } else if (parts == 1) {
+    age(0);
   }
+  for (const std::vector<int>& dead : dying_)
+    for (int k : dead) {
+      if (spec_.respawn && emitting(now)) {
+        emit(ps, k, now, now);
+      } else {
+        park(ps, k, now);
+      }
+    }
   if (!burstDone_ && now >= spec_.start) {
     burstDone_ = true;
     for (int b = 0; b < spec_.burst && !free_.empty(); ++b) {

@@ -78,9 +78,11 @@ class Emitter {
   Random random_;
   int first_ = 0;
   std::vector<std::uint8_t> alive_;
-  std::vector<double> life_;  // each particle's whole lifetime
-  std::vector<int> free_;     // parked pool slots, the next to use last
-  double owed_ = 0;           // births owed but not yet whole
+  std::vector<double> life_;                 // each particle's whole lifetime
+  std::vector<int> free_;                    // parked pool slots, the next to use last
+  static constexpr int kAgeingPart = 65536;  // pool slots per ageing task
+  std::vector<std::vector<int>> dying_;      // per ageing task: the slots whose life ended
+  double owed_ = 0;                          // births owed but not yet whole
   bool burstDone_ = false;
   long long born_ = 0;
 };

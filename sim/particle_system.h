@@ -42,6 +42,7 @@ class ParticleSystem {
   // particle through these breaks the pinning; use setVelocity() in scene code.
   Eigen::Matrix3Xd& positions() { return x_; }
   Eigen::Matrix3Xd& velocities() { return v_; }
+  Eigen::VectorXd& lifetimes() { return lifetime_; }  // emitters age their particles here
 
   // One particle.
   Eigen::Vector3d position(int i) const { return x_.col(checked(i)); }

@@ -20,6 +20,17 @@ const char* kFragment = R"(#version 330 core
 in vec2 uv; uniform sampler2D tex; uniform vec4 colour; out vec4 o;
 void main() { o = colour * texture(tex, uv); })";
 
+const char* kPointVertex = R"(#version 330 core
+layout(location = 0) in vec3 centre;
+uniform mat4 vp; uniform float pixelsPerUnit; uniform float size;
+void main() {
+  gl_Position = vp * vec4(centre, 1.0);
+  gl_PointSize = max(1.0, size * pixelsPerUnit / max(gl_Position.w, 1e-6));
+})";
+const char* kPointFragment = R"(#version 330 core
+uniform sampler2D tex; uniform vec4 colour; out vec4 o;
+void main() { o = colour * texture(tex, gl_PointCoord); })";
+
 GLuint compile(GLenum stage, const char* source) {
   const GLuint s = glCreateShader(stage);
   glShaderSource(s, 1, &source, nullptr);
@@ -30,24 +41,48 @@ GLuint compile(GLenum stage, const char* source) {
   return s;
 }
 
+GLuint link(const char* vertex, const char* fragment) {
+  const GLuint program = glCreateProgram();
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  return program;
+}
+
+// One vec3 attribute at location 0, per instance or per vertex.
+void makeCentreBuffer(GLuint& vao, GLuint& buffer, bool instanced) {
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &buffer);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  if (instanced) glVertexAttribDivisor(0, 1);
+  glBindVertexArray(0);
+}
+
+// The frame cleared, additive blending on, depth tested but not written.
+void beginAdditive(unsigned framebuffer, int width, int height) {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glViewport(0, 0, width, height);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
+  glClearColor(0.1f, 0.1f, 0.15f, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE);
+}
+
 }  // namespace
 
 BareSprites::BareSprites() {
-  program_ = glCreateProgram();
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertex), fs = compile(GL_FRAGMENT_SHADER, kFragment);
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
-  glLinkProgram(program_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &buffer_);
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, buffer_);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glVertexAttribDivisor(0, 1);
-  glBindVertexArray(0);
+  program_ = link(kVertex, kFragment);
+  makeCentreBuffer(vao_, buffer_, true);
 }
 
 BareSprites::~BareSprites() {
@@ -60,16 +95,7 @@ void BareSprites::draw(const std::vector<Eigen::Vector3f>& centres,
                        const Eigen::Matrix4f& viewProjection, const Eigen::Matrix4f& view,
                        float size, const Eigen::Vector4f& colour, unsigned texture,
                        unsigned framebuffer, int width, int height) {
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glViewport(0, 0, width, height);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glDepthMask(GL_TRUE);
-  glClearColor(0.1f, 0.1f, 0.15f, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthMask(GL_FALSE);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE);
+  beginAdditive(framebuffer, width, height);
   glUseProgram(program_);
   glUniformMatrix4fv(glGetUniformLocation(program_, "vp"), 1, GL_FALSE, viewProjection.data());
   const Eigen::Vector3f right = view.block<1, 3>(0, 0).transpose();
@@ -85,6 +111,40 @@ void BareSprites::draw(const std::vector<Eigen::Vector3f>& centres,
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(centres.size() * sizeof(Eigen::Vector3f)),
                centres.data(), GL_STREAM_DRAW);
   glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(centres.size()));
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+}
+
+BarePoints::BarePoints() {
+  program_ = link(kPointVertex, kPointFragment);
+  makeCentreBuffer(vao_, buffer_, false);
+}
+
+BarePoints::~BarePoints() {
+  glDeleteBuffers(1, &buffer_);
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteProgram(program_);
+}
+
+void BarePoints::draw(const std::vector<Eigen::Vector3f>& centres,
+                      const Eigen::Matrix4f& viewProjection, float pixelsPerUnit, float size,
+                      const Eigen::Vector4f& colour, unsigned texture, unsigned framebuffer,
+                      int width, int height) {
+  beginAdditive(framebuffer, width, height);
+  glUseProgram(program_);
+  glUniformMatrix4fv(glGetUniformLocation(program_, "vp"), 1, GL_FALSE, viewProjection.data());
+  glUniform1f(glGetUniformLocation(program_, "pixelsPerUnit"), pixelsPerUnit);
+  glUniform1f(glGetUniformLocation(program_, "size"), size);
+  glUniform4fv(glGetUniformLocation(program_, "colour"), 1, colour.data());
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(centres.size() * sizeof(Eigen::Vector3f)),
+               centres.data(), GL_STREAM_DRAW);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(centres.size()));
+  glDisable(GL_PROGRAM_POINT_SIZE);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
 }

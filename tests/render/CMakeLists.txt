@@ -14,6 +14,7 @@ add_executable(opensim_render_tests
   frame_pipeline_test.cpp
   interrupt_test.cpp
   mp4_test.cpp
+  sprite_splat_test.cpp
   test_scenes.cpp
   video_decode.cpp
 )
@@ -21,6 +22,7 @@ target_link_libraries(opensim_render_tests PRIVATE opensim::render PkgConfig::RE
                       GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_render_tests PRIVATE
   OPENSIM_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
+  OPENSIM_GOLDEN_THRESHOLDS="${PROJECT_SOURCE_DIR}/tests/golden/thresholds.txt"
   OPENSIM_INTERRUPT_PROBE="$<TARGET_FILE:opensim_render_interrupt_probe>")
 add_dependencies(opensim_render_tests opensim_render_interrupt_probe)
 gtest_discover_tests(opensim_render_tests DISCOVERY_TIMEOUT 60)

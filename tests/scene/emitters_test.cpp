@@ -83,3 +83,31 @@ lifetim = 3
 
 }  // namespace
 }  // namespace opensim::scene
+
+namespace opensim::scene {
+namespace {
+
+// scenes/scale/million.toml at a thousandth of its size: five shells of sparks/5 each, every
+// spark alive in every frame (respawn), and none ever below the ground, which the splatted
+// sprites are not depth tested against (render/renderer.h, drawSprites).
+TEST(SceneEmitters, TheMillionSparksStayAliveAndAboveTheGround) {
+  auto source = SceneSource::read(OPENSIM_SOURCE_DIR "/scenes/scale/million.toml");
+  source.set({"sparks=1000"});
+  demos::SceneDemo demo(source, demos::Assets(testing::assets()));
+  ASSERT_EQ(demo.scene().emitters.size(), 5u);
+  double lowest = 1e300;
+  for (int frame = 0; frame < 300; ++frame) {
+    demo.step(1.0 / 30);
+    int alive = 0;
+    for (const auto& e : demo.scene().emitters) {
+      alive += e->aliveCount();
+      for (int k = 0; k < e->capacity(); ++k)
+        if (e->alive(k)) lowest = std::min(lowest, demo.particles().position(e->first() + k).y());
+    }
+    ASSERT_EQ(alive, 1000) << "frame " << frame;
+  }
+  EXPECT_GT(lowest, demo.scene().look.groundY);
+}
+
+}  // namespace
+}  // namespace opensim::scene

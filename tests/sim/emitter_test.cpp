@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "sim/task_pool.h"
+
 namespace opensim::sim {
 namespace {
 
@@ -145,3 +147,29 @@ TEST(Emitter, TheSameSeedGivesTheSameParticlesAndAnotherStreamOthers) {
 
 }  // namespace
 }  // namespace opensim::sim
+
+// A pool of several ageing parts (sim/emitter.cpp ages 65,536 slots a task) with respawn and
+// spread lifetimes, so deaths and births land in every part each step: the same bytes on one
+// thread and on three.
+TEST(Emitter, ALargePoolIsTheSameOnAnyThreadCount) {
+  auto runWith = [](int threads) {
+    setThreadCount(threads);
+    ParticleSystem ps;
+    EmitterSpec spec;
+    spec.capacity = 200000;
+    spec.burst = 200000;
+    spec.respawn = true;
+    spec.lifetime = 0.4;
+    spec.lifetimeSpread = 0.3;
+    spec.velocity = EmitterSpec::Velocity::Sphere;
+    Emitter e(ps, spec);
+    run(ps, e, 1);
+    EXPECT_GT(e.born(), 400000);  // every slot died and was born again at least once
+    return ps;
+  };
+  const ParticleSystem one = runWith(1), three = runWith(3);
+  setThreadCount(defaultThreadCount());
+  EXPECT_TRUE(one.positions() == three.positions());
+  EXPECT_TRUE(one.velocities() == three.velocities());
+  EXPECT_TRUE(one.lifetimes() == three.lifetimes());
+}
