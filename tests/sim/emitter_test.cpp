@@ -148,6 +148,9 @@ TEST(Emitter, TheSameSeedGivesTheSameParticlesAndAnotherStreamOthers) {
 }  // namespace
 }  // namespace opensim::sim
 
+namespace opensim::sim {
+namespace {
+
 // A pool of several ageing parts (sim/emitter.cpp ages 65,536 slots a task) with respawn and
 // spread lifetimes, so deaths and births land in every part each step: the same bytes on one
 // thread and on three.
@@ -173,3 +176,6 @@ TEST(Emitter, ALargePoolIsTheSameOnAnyThreadCount) {
   EXPECT_TRUE(one.velocities() == three.velocities());
   EXPECT_TRUE(one.lifetimes() == three.lifetimes());
 }
+
+}  // namespace
+}  // namespace opensim::sim
