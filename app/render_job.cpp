@@ -18,6 +18,7 @@
 #include "render/interrupt.h"
 #include "render/mp4_writer.h"
 #include "render/renderer.h"
+#include "sim/task_pool.h"
 
 namespace opensim::demos {
 namespace fs = std::filesystem;
@@ -200,6 +201,7 @@ GlSession::GlSession(render::ContextOptions size, const fs::path& shaders, const
     : context_(prepareContext(size, quality)),
       renderer_(context_, shaders.empty() ? locateShaders() : shaders) {
   renderer_.setPointSprites(render::qualityFacts(quality).pointSprites);
+  renderer_.setSplatThreads(sim::threadCount());  // OPENSIM_THREADS, as the simulation's
   preloadTextures(renderer_, assets);
 }
 
