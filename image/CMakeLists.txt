@@ -19,9 +19,3 @@ find_package(Threads REQUIRED)  # the FLIP map is filtered in strips on every co
 target_link_libraries(opensim_image PUBLIC opensim::base PRIVATE Threads::Threads $<BUILD_INTERFACE:opensim_warnings>)
 
 opensim_install_layer(opensim_image image NAME image LAYERS base FIND "find_dependency(Threads)" PC_LIBS -pthread)
-# stb_image (implemented in image.cpp) calls memcpy(NULL, p, 0) on some truncated PNGs: UB by
-# the letter, harmless in practice, and not ours to change. The fuzz build's UBSan would stop
-# there on every such input (fuzz/known_crashes/README.md), so it skips that one check here.
-if(OPENSIM_FUZZ)
-  set_source_files_properties(image.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
-endif()

@@ -32,14 +32,18 @@ class ImageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The largest image loadImage decodes: 16384 on a side and 8192 x 8192 pixels in all
-// (256 MiB of RGBA), checked from the header before any pixel is decoded.
+// The largest image loadImage decodes, the one limit for compare, textures and goldens:
+// 16384 on a side and 8192 x 8192 pixels in all (256 MiB of RGBA), checked from the header
+// before any pixel is decoded; and a file at most twice that image's RGBA bytes (room for any
+// encoding of it), checked before the file is read.
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr long long kMaxImagePixels = 8192LL * 8192;
+inline constexpr long long kMaxImageFileBytes = 2 * kMaxImagePixels * 4;
 
-// Reads PNG, JPEG, BMP, TGA (anything stb_image reads) as RGBA8. Throws ImageError naming
-// the file for a missing or corrupt file, one over the limits above, or 16 bits a channel
-// (everything here is 8-bit, and comparing at 8 bits would call different files "same").
+// Reads PNG, JPEG, BMP and TGA as RGBA8. Throws ImageError naming the file for a missing or
+// corrupt file (for a PNG: any chunk that declares more bytes than the file holds), one over
+// the limits above, or 16 bits a channel (everything here is 8-bit, and comparing at 8 bits
+// would call different files "same").
 Image loadImage(const std::filesystem::path& path);
 
 // The PNG file's bytes (8-bit RGBA), in memory. Throws ImageError for an empty or malformed

@@ -22,6 +22,7 @@ add_executable(opensim_image_tests
   fastmath_test.cpp
   flip_test.cpp
   idiff_agreement_test.cpp
+  png_file_test.cpp
   ssim_test.cpp
 )
 target_link_libraries(opensim_image_tests PRIVATE opensim_compare_command GTest::gtest_main
