@@ -1,18 +1,24 @@
 // The scene format's first stage as scene/scene.cpp runs it: the text check that guards
 // toml++ (scene/toml_text.h), then TOML through toml++, then every value read the way a
-// scene loader reads it, written back and read again. Allowed outcomes: a problem with a
-// line and column inside the input, a table, or toml::parse_error with a source position.
+// scene loader reads it, and every node's place (what errors print as FILE:LINE:COL) inside
+// the text. Allowed outcomes: a problem with a line and column inside the input, a table, or
+// toml::parse_error with a source position.
 
 // toml++'s asserts off, as in the shipped shared library (built with NDEBUG): in 3.3.0 one
 // (parser.inl:3037) fires before the check that raises parse_error, for a control character
 // after '[' (corpus/toml_scene/assert_control_char_in_table_header).
 #define TOML_ASSERT(expr) static_cast<void>(0)
+// No formatters, as in the scene layer (scene/CMakeLists.txt): the program never writes TOML,
+// and toml++ 3.3's formatter converts a negative log10 to size_t for a float below 1
+// (corpus/toml_scene/tomlpp_formatter_float_to_unsigned, found when this target wrote the
+// table back).
+#define TOML_ENABLE_FORMATTERS 0
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
-#include <sstream>
 #include <string_view>
 
 #include "fuzz/fuzz_input.h"
@@ -20,14 +26,21 @@
 
 namespace {
 
-void readEverything(const toml::node& node) {
+// A place, when a node has one, is inside the text: its line at most the text's line count
+// (errors print it as FILE:LINE:COL).
+void checkPlace(const toml::source_region& place, std::uint32_t lines) {
+  if (place.begin && place.begin.line > lines) std::abort();
+}
+
+void readEverything(const toml::node& node, std::uint32_t lines) {
+  checkPlace(node.source(), lines);
   if (const toml::table* t = node.as_table()) {
-    t->for_each([](const toml::key& key, const toml::node& value) {
-      (void)key.source();
-      readEverything(value);
+    t->for_each([lines](const toml::key& key, const toml::node& value) {
+      checkPlace(key.source(), lines);
+      readEverything(value, lines);
     });
   } else if (const toml::array* a = node.as_array()) {
-    for (const toml::node& element : *a) readEverything(element);
+    for (const toml::node& element : *a) readEverything(element, lines);
   } else {
     (void)node.value<double>();
     (void)node.value<std::int64_t>();
@@ -42,12 +55,8 @@ void loadScene(std::string_view text) {
     return;  // the scene layer's error, naming the line and column
   }
   const toml::table table = toml::parse(text, std::string_view{"scene.toml"});
-  readEverything(table);
-  std::ostringstream out;
-  out << table;  // writing it back, as a scene dump would
-  if (opensim::scene::findTomlTextProblem(out.str())) return;
-  const toml::table again = toml::parse(out.str(), std::string_view{"scene.toml (written back)"});
-  (void)again;
+  const auto lines = static_cast<std::uint32_t>(std::count(text.begin(), text.end(), '\n') + 1);
+  readEverything(table, lines);
 }
 
 }  // namespace

@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+#include <string>
+
 #include "tests/scene/scene_test_support.h"
 
 namespace opensim::scene {
@@ -59,6 +63,21 @@ TEST(TomlText, ASceneFileWithAProblemNamesFileLineAndColumn) {
                      "title = \"ball \xC3\xA9\" # caf\xC3\xA9\n[sets.ball]\n"
                      "kind = \"list\"\npositions = [[0, 10, 0]]\n"),
             "");
+}
+
+// fuzz/corpus/toml_scene/tomlpp_formatter_float_to_unsigned: toml++ 3.3's formatter converts
+// log10(0.03) < 0 to size_t when it writes this file's `g = [0.0, -0.03, 0.0]` back. The scene
+// layer is built without toml++'s formatters (scene/CMakeLists.txt), so nothing here can print
+// a node through it; the file reads to errors at their places.
+TEST(TomlText, TheFormatterCrashInputReadsToErrorsAtTheirPlaces) {
+  static_assert(!TOML_ENABLE_FORMATTERS, "the scene layer must not reach toml++'s formatter");
+  std::ifstream in(OPENSIM_SOURCE_DIR "/fuzz/corpus/toml_scene/tomlpp_formatter_float_to_unsigned",
+                   std::ios::binary);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_NE(text.find("-0.03"), std::string::npos);
+  const std::string e = errorsOf("formatter_input", text);
+  EXPECT_NE(e.find("formatter_input.toml:2:11: fixedkd: unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("formatter_input.toml:3:1: forces: expected a table"), std::string::npos) << e;
 }
 
 }  // namespace
