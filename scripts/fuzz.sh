@@ -4,18 +4,19 @@
 #   scripts/fuzz.sh                 # 10^6 executions per target
 #   scripts/fuzz.sh -n 100000 mesh  # N executions of the named targets only
 #   scripts/fuzz.sh -t 30           # 30 s per target (what .ci/run does)
+#   scripts/fuzz.sh -n 1000000 -t 3600 png_reader  # whichever comes first
 # New inputs go to build/fuzz/corpus/<target>/ (the committed corpus is only read); a crash
 # leaves its reproducer in build/fuzz/crashes/<target>/: commit it to fuzz/corpus/<target>/
 # and add the regression test (fuzz/README.md). Exit 1 if any target crashed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
-runs=1000000 seconds=""
+runs="" seconds=""
 while getopts "n:t:" opt; do
   case $opt in
     n) runs=$OPTARG ;;
     t) seconds=$OPTARG ;;
-    *) echo "usage: $0 [-n RUNS | -t SECONDS] [TARGET...]" >&2; exit 2 ;;
+    *) echo "usage: $0 [-n RUNS] [-t SECONDS] [TARGET...]" >&2; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -28,8 +29,10 @@ cmake --build --preset fuzz --parallel "$(nproc)"
 # Leaks inside third-party libraries (assimp keeps importer state) are theirs, not findings:
 # the same suppression list as the sanitizer pass.
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
-limit=(-runs="$runs")
-[ -z "$seconds" ] || limit=(-max_total_time="$seconds")
+[ -n "$runs$seconds" ] || runs=1000000
+limit=()
+[ -z "$runs" ] || limit+=(-runs="$runs")
+[ -z "$seconds" ] || limit+=(-max_total_time="$seconds")
 failed=0
 summary=()
 for t in "${targets[@]}"; do
@@ -52,9 +55,10 @@ for t in "${targets[@]}"; do
       "$elapsed" "$status" "${crashed:-see $log}")")
     grep -m1 -E '^==[0-9]+==ERROR|runtime error|deadly signal|timeout|out-of-memory' "$log" >&2 || true
   else
-    summary+=("$(printf '%-11s %10s executions %5s s  0 crashes' "$t" "${execs:-?}" "$elapsed")")
+    summary+=("$(printf '%-11s %10s executions %5s s  %6s/s  0 crashes' "$t" "${execs:-?}" \
+      "$elapsed" "$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)")")
   fi
 done
-echo "fuzz: $( [ -n "$seconds" ] && echo "$seconds s" || echo "$runs runs") per target"
+echo "fuzz: ${runs:+$runs runs}${runs:+${seconds:+ or }}${seconds:+$seconds s} per target"
 printf '%s\n' "${summary[@]}"
 exit $failed
