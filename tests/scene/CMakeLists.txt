@@ -11,9 +11,8 @@ target_compile_definitions(opensim_scene_tests PRIVATE
 add_dependencies(opensim_scene_tests opensim)
 gtest_discover_tests(opensim_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-# The reader and the text check need the scene layer only (no GL, no demos), so they can run
-# in the ASan/UBSan pass (label sanitized) once the debug build preset lists this target
-# (not yet: its ASan build was not measured to the end).
+# The reader and the text check need the scene layer only (no GL, no demos), so they run in
+# the ASan/UBSan pass too (label sanitized; the debug build preset lists this target).
 add_executable(opensim_scene_reader_tests reader_test.cpp toml_text_test.cpp)
 target_link_libraries(opensim_scene_reader_tests PRIVATE opensim::scenes GTest::gtest_main
                       opensim_warnings)
