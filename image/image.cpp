@@ -100,12 +100,25 @@ void checkPngHoldsItsPixels(const PngLayout& png, int w, int h, const std::strin
   constexpr std::uint64_t kDeflateMostBytesPerByte = 1032;
   // w and h are within kMaxImageSide here: no overflow.
   const std::uint64_t pixelBytes = png.bitsPerPixel * std::uint64_t(w) * std::uint64_t(h) / 8;
-  if (!png.isPng || png.dataBytes * kDeflateMostBytesPerByte >= pixelBytes) return;
+  if (png.dataBytes * kDeflateMostBytesPerByte >= pixelBytes) return;
   throw ImageError(name + ": corrupt PNG: " + std::to_string(png.dataBytes) +
                    " bytes of image data cannot hold " + std::to_string(w) + "x" +
                    std::to_string(h) + " pixels (" + std::to_string(pixelBytes) +
                    " bytes; deflate expands a byte to at most " +
                    std::to_string(kDeflateMostBytesPerByte) + ")");
+}
+
+// JPEG, BMP and TGA: stb_image allocates the declared pixels and fills them even from a file
+// far too short (a 121-byte TGA declaring 8192 x 8192 took 3.8 s under ASan). None of them
+// stores more than 512 pixels a byte (the densest: a progressive grey JPEG, one bit for the
+// DC of each 8 x 8 block; TGA's RLE 64, BMP 8), so a file is refused that would need more.
+void checkFileHoldsItsPixels(size_t fileBytes, int w, int h, const std::string& name) {
+  constexpr long long kMostPixelsPerByte = 1024;  // twice the densest, for headers' sake
+  if (static_cast<long long>(w) * h <= kMostPixelsPerByte * static_cast<long long>(fileBytes))
+    return;
+  throw ImageError(name + ": corrupt image: " + std::to_string(fileBytes) + " bytes cannot hold " +
+                   std::to_string(w) + "x" + std::to_string(h) +
+                   " pixels (JPEG, BMP and TGA store at most 512 pixels a byte)");
 }
 
 std::string readImageFile(const std::filesystem::path& path) {
@@ -149,7 +162,11 @@ Image loadImage(const std::filesystem::path& path) {
                      ": 16 bits per channel; only 8-bit images are read "
                      "(convert it, e.g. with convert -depth 8)");
   }
-  checkPngHoldsItsPixels(png, w, h, path.string());
+  if (png.isPng) {
+    checkPngHoldsItsPixels(png, w, h, path.string());
+  } else {
+    checkFileHoldsItsPixels(bytes.size(), w, h, path.string());
+  }
   stbi_uc* pixels = stbi_load_from_memory(data, size, &w, &h, &channels, 4);
   if (!pixels) {
     throw ImageError(path.string() + ": not a readable image (" + stbi_failure_reason() + ")");

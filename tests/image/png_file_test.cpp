@@ -92,6 +92,20 @@ TEST(LoadImage, RefusesImageDataTooShortForTheDeclaredPixels) {
       << e;
 }
 
+// A TGA header (uncompressed RGBA) declaring 8192 x 8192 and 100 bytes of pixels: stb_image
+// would allocate 256 MiB and fill it (fuzz/corpus/png_reader/stb_slow_tga_8192x8192).
+TEST(LoadImage, RefusesAShortFileDeclaringManyPixels) {
+  TempDir dir;
+  std::string tga("\0\0\x02", 3);
+  tga += std::string(9, '\0');
+  tga += std::string("\0\x20\0\x20\x20\x08", 6);  // 8192 x 8192, 32 bits
+  const std::string e = errorOf(write(dir, "short.tga", tga + std::string(100, '\x7f')));
+  EXPECT_NE(e.find("short.tga: corrupt image: 118 bytes cannot hold 8192x8192 pixels (JPEG, BMP "
+                   "and TGA store at most 512 pixels a byte)"),
+            std::string::npos)
+      << e;
+}
+
 TEST(LoadImage, RefusesAFileOverTheByteLimitBeforeReadingIt) {
   TempDir dir;
   const auto file = write(dir, "big.png", pngStart(1, 1));
