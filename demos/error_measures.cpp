@@ -60,6 +60,38 @@ ErrorMeasure extentAgainstReference(double tolerance) {
   return m;
 }
 
+ErrorMeasure energyAndDeviation(const std::string& sizeName,
+                                std::function<double(const Demo&)> drift, SceneSize size,
+                                double tolerance) {
+  ErrorMeasure m;
+  m.what =
+      "max(energy drift |E - E0| / |E0|, max body distance from the reference / " + sizeName + ")";
+  m.tolerance = tolerance;
+  m.atFrame = [drift = std::move(drift), size = std::move(size)](
+                  const Demo& run, const Eigen::Matrix3Xd* reference) {
+    const auto& x = run.particles().positions();
+    if (x.cols() != reference->cols()) return std::numeric_limits<double>::infinity();
+    const double miss = x.cols() == 0 ? 0.0 : (x - *reference).colwise().norm().maxCoeff();
+    return std::max(drift(run), miss / size(run));
+  };
+  return m;
+}
+
+ErrorMeasure meanRadiusFromReference(const std::string& sizeName, SceneSize size,
+                                     double tolerance) {
+  ErrorMeasure m;
+  m.what = "|mean radius - the reference's| / " + sizeName;
+  m.tolerance = tolerance;
+  m.atFrame = [size = std::move(size)](const Demo& run, const Eigen::Matrix3Xd* reference) {
+    const Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    const auto meanRadius = [&](const Eigen::Matrix3Xd& x) {
+      return (x.colwise() - centre).colwise().norm().mean();
+    };
+    return std::abs(meanRadius(run.particles().positions()) - meanRadius(*reference)) / size(run);
+  };
+  return m;
+}
+
 ErrorMeasure deviationFromReference(const std::string& sizeName, double size, double tolerance) {
   char name[128];
   std::snprintf(name, sizeof name, "%s (%g)", sizeName.c_str(), size);

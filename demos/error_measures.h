@@ -38,6 +38,19 @@ double rmsExtent(const Eigen::Matrix3Xd& x);
 // good solver keeps although the trajectories differ.
 ErrorMeasure extentAgainstReference(double tolerance);
 
+// max(energy drift |E - E0| / |E0|, max body distance from the reference / size): an orbit's
+// size and period (its energy) and its phase along the orbit (the distance, which also shows a
+// fall that comes early or late). `drift(run)` is the energy drift, 0 once energy was taken away
+// on purpose (the planets' merge, thesis 5.1.2).
+ErrorMeasure energyAndDeviation(const std::string& sizeName,
+                                std::function<double(const Demo&)> drift, SceneSize size,
+                                double tolerance = 1e-3);
+
+// |mean distance of the particles from the origin - the reference's| / size(run): how far a
+// swelling shape has got (the reconstruction's sphere, thesis 5.3).
+ErrorMeasure meanRadiusFromReference(const std::string& sizeName, SceneSize size,
+                                     double tolerance = 1e-3);
+
 // The simulation behind a demo (every demo is a ParticleDemo); throws std::logic_error naming
 // what needed it otherwise.
 const sim::Simulation& simulationOf(const Demo& demo, const char* who);

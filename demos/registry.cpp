@@ -1,6 +1,6 @@
 // The one list of demos, in the thesis's order (chapter 5). A thesis demo is either a scene
 // file in scenes/ (read by SceneDemo: the format is docs/scenes.md) or, for those not yet
-// converted, a C++ class (see collision.cpp); the program, the index page, the physics smoke
+// converted, a C++ class (see water.cpp); the program, the index page, the physics smoke
 // test and the golden tests pick up whatever is listed here.
 #include <algorithm>
 #include <cstdlib>
@@ -12,12 +12,9 @@
 namespace opensim::demos {
 namespace fs = std::filesystem;
 
-DemoInfo planetsDemo();         // 5.1.2
-DemoInfo collisionDemo();       // 5.1.4
-DemoInfo waterDemo();           // 5.2.1
-DemoInfo explosionDemo();       // 5.2.3
-DemoInfo fireworksDemo();       // 5.2.4
-DemoInfo reconstructionDemo();  // 5.3
+DemoInfo waterDemo();      // 5.2.1
+DemoInfo explosionDemo();  // 5.2.3
+DemoInfo fireworksDemo();  // 5.2.4
 
 namespace {
 
@@ -48,15 +45,15 @@ std::deque<DemoInfo>& demos() {
   static std::deque<DemoInfo> list = [] {
     std::deque<DemoInfo> d = {
         scene("charges"),  // 5.1.1
-        planetsDemo(),
+        scene("planets"),
         scene("rope"),  // 5.1.3
-        collisionDemo(),
+        scene("collision"),
         waterDemo(),
         scene("fireball"),
         explosionDemo(),
         fireworksDemo(),
         scene("cloth"),
-        reconstructionDemo(),
+        scene("reconstruction"),
         // New effects, scene files only: the thesis's "gases" and "flock" (in its table of
         // contents, with no listing), then two it lacks.
         scene("gases"),

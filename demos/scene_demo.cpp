@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "demos/checkpoint.h"
 #include "demos/error_measures.h"
 
 namespace opensim::demos {
@@ -24,6 +25,13 @@ int toInt(double v) {
 std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
   std::vector<ParamSpec> out;
   for (const auto& p : s.params) {
+    if (!p.choices.empty()) {  // a word parameter: its word first
+      std::vector<std::string> words{p.word};
+      for (const auto& w : p.choices)
+        if (w != p.word) words.push_back(w);
+      out.push_back(choice(p.name, words, p.help));
+      continue;
+    }
     out.push_back(p.integer ? integer(p.name, toInt(p.value), toInt(p.min), toInt(p.max), p.help)
                             : real(p.name, p.value, p.min, p.max, p.help));
   }
@@ -54,10 +62,20 @@ std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
 
 ErrorMeasure measureOf(const scene::Scene& s) {
   ErrorMeasure m;
+  const SceneSize size = [](const Demo& run) {
+    return static_cast<const SceneDemo&>(run).scene().look.size;
+  };
   if (s.accuracy.measure == "rms-radius") {
     m = rmsRadiusFromReference(s.accuracy.tolerance);
   } else if (s.accuracy.measure == "extent") {
     m = extentAgainstReference(s.accuracy.tolerance);
+  } else if (s.accuracy.measure == "energy-and-deviation") {
+    m = energyAndDeviation(
+        s.accuracy.sizeName,
+        [](const Demo& run) { return static_cast<const SceneDemo&>(run).energyDrift(); }, size,
+        s.accuracy.tolerance);
+  } else if (s.accuracy.measure == "mean-radius") {
+    m = meanRadiusFromReference(s.accuracy.sizeName, size, s.accuracy.tolerance);
   } else {
     m = deviationFromReference(
         s.accuracy.sizeName,
@@ -65,6 +83,7 @@ ErrorMeasure measureOf(const scene::Scene& s) {
         s.accuracy.tolerance);
   }
   m.solverReason = s.solverReason;
+  m.referenceSubsteps = s.accuracy.referenceSubsteps;
   return m;
 }
 
@@ -77,7 +96,10 @@ SceneDemo::SceneDemo(const scene::SceneSource& source, const Assets& assets)
   char text[64];
   parameters_.clear();
   for (const auto& p : scene_.params) {
-    std::snprintf(text, sizeof text, "%s=%g, ", p.name.c_str(), p.value);
+    if (p.choices.empty())
+      std::snprintf(text, sizeof text, "%s=%g, ", p.name.c_str(), p.value);
+    else
+      std::snprintf(text, sizeof text, "%s=%s, ", p.name.c_str(), p.word.c_str());
     parameters_ += text;
   }
   std::snprintf(text, sizeof text, "dt=%g", scene_.dt);
@@ -86,14 +108,57 @@ SceneDemo::SceneDemo(const scene::SceneSource& source, const Assets& assets)
   for (const auto& set : scene_.sets)
     if (set.style == "trails") historyFrames_ = std::max(historyFrames_, size_t(set.trail));
   if (historyFrames_ > 0) history_.push_back(sim_.particles().positions().cast<float>());
+  startPositions_ = sim_.particles().positions();
+  startVelocities_ = sim_.particles().velocities();
+  if (scene_.accuracy.measure == "energy-and-deviation")  // pairwise forces: O(n^2), once
+    startEnergy_ = sim_.kineticEnergy() + sim_.potentialEnergy();
 }
 
 void SceneDemo::step(double frameSeconds) {
-  if (scene_.substeps > 0) maxDt_ = frameSeconds / scene_.substeps;
-  ParticleDemo::step(frameSeconds);
+  // A time-lapse steps more simulated time per frame (exactly the frame when it is 1).
+  const double seconds = frameSeconds * scene_.timelapse;
+  if (scene_.substeps > 0) maxDt_ = seconds / scene_.substeps;
+  ParticleDemo::step(seconds);
   if (historyFrames_ == 0) return;
   history_.push_back(sim_.particles().positions().cast<float>());
   if (history_.size() > historyFrames_) history_.pop_front();
+}
+
+double SceneDemo::energyDrift() const {
+  for (const auto& merge : scene_.merges)
+    if (merge->any()) return 0;
+  const double e = sim_.kineticEnergy() + sim_.potentialEnergy();
+  return std::abs(e - startEnergy_) / std::max(std::abs(startEnergy_), 1e-300);
+}
+
+std::string SceneDemo::solverLabel() const {
+  if (scene_.timelapse == 1) return ParticleDemo::solverLabel();
+  char text[64];
+  std::snprintf(text, sizeof text, ", time-lapse x%g", scene_.timelapse);
+  return ParticleDemo::solverLabel() + text;
+}
+
+void SceneDemo::saveExtra(StateWriter& out) const {
+  out.u64(history_.size());
+  for (const auto& frame : history_) out.matrix(frame.cast<double>());  // floats: exact
+  for (const auto& merge : scene_.merges) out.vector(merge->times);
+}
+
+void SceneDemo::restoreExtra(StateReader& in) {
+  const std::uint64_t frames = in.u64();
+  if (frames > historyFrames_)
+    in.fail(std::to_string(frames) + " trail frames, but this scene keeps " +
+            std::to_string(historyFrames_));
+  history_.clear();
+  for (std::uint64_t f = 0; f < frames; ++f) {
+    const std::vector<double> frame = in.doubles();
+    if (frame.size() % 3) in.fail("a trail frame of " + std::to_string(frame.size()) + " values");
+    history_.push_back(
+        Eigen::Map<const Eigen::Matrix3Xd>(frame.data(), 3, Eigen::Index(frame.size() / 3))
+            .cast<float>());
+  }
+  for (const auto& merge : scene_.merges)
+    merge->times = in.doubles(merge->times.size(), "merge times");
 }
 
 void SceneDemo::afterStep(double dt) {

@@ -20,9 +20,20 @@ class SceneDemo : public ParticleDemo {
   const scene::Scene& scene() const { return scene_; }
   // The particle positions of the last frames, newest last (as many as the longest trail).
   const std::deque<Eigen::Matrix3Xf>& history() const { return history_; }
+  // The particles as built, before the first step (a view's orbit prediction).
+  const Eigen::Matrix3Xd& startPositions() const { return startPositions_; }
+  const Eigen::Matrix3Xd& startVelocities() const { return startVelocities_; }
+  // |E - E0| / |E0| since the start, 0 once a merge took energy away (the energy-and-deviation
+  // measure; E0 is kept only for it).
+  double energyDrift() const;
+  // The solver, and the time-lapse when [solver] timelapse is not 1.
+  std::string solverLabel() const override;
 
  protected:
   void afterStep(double dt) override;  // the emitters, keyframed values, events
+  // The trails' frames and the merge times (the rest is the particles').
+  void saveExtra(StateWriter& out) const override;
+  void restoreExtra(StateReader& in) override;
 
  private:
   void timeline();  // keyframed values and due events at the current time
@@ -30,6 +41,8 @@ class SceneDemo : public ParticleDemo {
   size_t nextEvent_ = 0;
   size_t historyFrames_ = 0;
   std::deque<Eigen::Matrix3Xf> history_;
+  Eigen::Matrix3Xd startPositions_, startVelocities_;
+  double startEnergy_ = 0;
 };
 
 // A view: how a scene is drawn (its camera, its sets' styles, its decorations). The generic

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "demos/body_views.h"
 #include "demos/drawing.h"
 #include "demos/field_drawing.h"
 #include "demos/scene_demo.h"
@@ -325,6 +326,9 @@ constexpr NamedView kViews[] = {
     {"rope-swing", ropeSwingView},
     {"charges-axis", chargesAxisView},
     {"cloth-rail", clothRailView},
+    {"two-body-orbit", twoBodyOrbitView},  // body_views.h
+    {"bounce", bounceView},
+    {"turntable", turntableView},
 };
 
 }  // namespace

@@ -7,6 +7,7 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 add_library(opensim_scenes diagnostics.cpp reader.cpp schema.cpp kinds.cpp emitters.cpp events.cpp
   expression_force.cpp scene.cpp toml_text.cpp)
 add_library(opensim::scenes ALIAS opensim_scenes)
+target_sources(opensim_scenes PRIVATE merges.cpp)
 target_include_directories(opensim_scenes PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(opensim_scenes PUBLIC opensim::io opensim::sim PkgConfig::TOMLPLUSPLUS PkgConfig::MUPARSER
                       PRIVATE $<BUILD_INTERFACE:opensim_warnings>)

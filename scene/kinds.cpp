@@ -5,6 +5,7 @@
 
 #include "io/mesh_io.h"
 #include "scene/expression_force.h"
+#include "scene/merges.h"
 #include "sim/boids.h"
 #include "sim/curl_noise.h"
 #include "sim/forces.h"
@@ -151,6 +152,9 @@ void meshSet(Reader& r, Build& b) {
   const int expected = r.integer("vertices");
   try {
     auto mesh = std::make_shared<sim::Mesh>(io::loadMesh(b.file(name)));
+    // Scaled only when asked: a scaling by 1 would still turn -0 coordinates into +0.
+    if (const double scale = r.number("scale"); scale != 1)
+      *mesh *= Eigen::Affine3d(Eigen::Scaling(scale));
     if (expected > 0 && mesh->vertexCount() != expected) {
       r.error("vertices", name + " has " + std::to_string(mesh->vertexCount()) +
                               " vertices, expected " + std::to_string(expected));
@@ -318,8 +322,14 @@ void addTriangle(Reader& r, Build& b, const Eigen::Vector3d& p, const Eigen::Vec
 void triangleCollider(Reader& r, Build& b) {
   const Eigen::Vector3d p = r.vec3("a"), q = r.vec3("b"), s = r.vec3("c");
   const double e = r.number("restitution"), tolerance = r.number("tolerance");
-  const bool thesis = r.text("inside") == "thesis-area";
+  const bool thesis = r.text("inside") == "area";
   addTriangle(r, b, p, q, s, e, tolerance, thesis);
+  if (b.shapes) {  // for the views: the triangle as a one-triangle mesh, corners in order
+    auto mesh = std::make_shared<sim::Mesh>();
+    mesh->vertices = {p, q, s};
+    mesh->triangles = {{0, 1, 2}};
+    b.shapes->push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), mesh});
+  }
 }
 
 // Six inward-facing planes: particles inside stay inside.
@@ -436,7 +446,9 @@ const std::vector<KindEntry>& setKinds() {
         "a particle per vertex of a mesh file (assimp: ASE, OBJ, ...)",
         {keyOf("file", Type::String, kRequired,
                "mesh file, beside the scene or in the assets folder"),
-         integer("vertices", "0", 0, 1e8, "expected vertex count (0: any)")}},
+         integer("vertices", "0", 0, 1e8, "expected vertex count (0: any)"),
+         number("scale", "1", 1e-9, kInf, "",
+                "the mesh scaled by this about its origin first (the thesis's mesh *= matrix)")}},
        meshSet},
   };
   return kinds;
@@ -542,8 +554,9 @@ const std::vector<KindEntry>& colliderKinds() {
         {keyOf("a", Type::Vec3, kRequired, "corner"), keyOf("b", Type::Vec3, kRequired, "corner"),
          keyOf("c", Type::Vec3, kRequired, "corner"),
          number("tolerance", "0", 0, kInf, "",
-                "inside-test tolerance (a distance, or an area for thesis-area)"),
-         choiceOf("inside", {"edge-functions", "thesis-area"}, "inside test")}},
+                "inside-test tolerance (a distance, or an area for 'area')"),
+         choiceOf("inside", {"edges", "area"},
+                  "inside test: robust edge functions, or the thesis's sum of areas")}},
        triangleCollider},
       {{"box",
         "particles inside stay inside (six planes facing in)",
@@ -562,6 +575,13 @@ const std::vector<KindEntry>& colliderKinds() {
         "other (after the other colliders, each step)",
         {number("radius", kRequired, 1e-9, kInf, "length", "sphere radius")}},
        hardSpheres},
+      {{"merge",
+        "a particle of `set` that comes within `distance` of a particle of `into` sticks to "
+        "it: both stop (blocked), as a planet falling into its sun (thesis 5.1.2)",
+        {keyOf("set", Type::String, kRequired, "the set whose particles merge"),
+         keyOf("into", Type::String, kRequired, "the set they merge into"),
+         number("distance", kRequired, 0, kInf, "length", "the distance at which they merge")}},
+       mergeCollider},
   };
   return kinds;
 }

@@ -35,6 +35,8 @@ struct ColliderShape {
   std::shared_ptr<sim::Mesh> mesh;                                             // mesh
 };
 
+struct Merge;  // scene/merges.h
+
 // The scene being built.
 // How to get the committed assets back (cited by every missing-file error).
 std::string regenerateAssetsHint();
@@ -50,6 +52,7 @@ struct Build {
   std::vector<TimedEvent>* events = nullptr;
   std::vector<const sim::VectorField*>* fields = nullptr;  // voxel fields (the field overlay)
   std::vector<ColliderShape>* shapes = nullptr;            // the colliders the generic view draws
+  std::vector<std::shared_ptr<Merge>>* merges = nullptr;   // merge colliders (views, checkpoints)
   // Keeps `apply(track.at(t))` running when `track` changes with time.
   template <class T, class Apply>
   void animate(const sim::Keyframes<T>& track, Apply apply) const {

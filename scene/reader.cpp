@@ -137,15 +137,44 @@ std::string Reader::text(const std::string& key) {
                    ", got " + tomlTypeName(*n));
     return s.choices.empty() ? "" : s.choices.front();
   }
-  if (s.type == Type::Choice &&
-      std::find(s.choices.begin(), s.choices.end(), str->get()) == s.choices.end()) {
-    const std::string close = nearest(str->get(), s.choices);
-    error(key, "'" + str->get() + "' is not valid; expected " + s.rangeText() +
+  std::string value = str->get();
+  const auto listed = [&] {
+    return std::find(s.choices.begin(), s.choices.end(), value) != s.choices.end();
+  };
+  if (const auto word = context_.words.find(value);
+      s.type == Type::Choice && !listed() && word != context_.words.end())
+    value = word->second;
+  if (s.type == Type::Choice && !listed()) {
+    const std::string close = nearest(value, s.choices);
+    error(key, "'" + value + "' is not valid; expected " + s.rangeText() +
                    (close.empty() ? "" : " (did you mean '" + close + "'?)"));
     return s.choices.front();
   }
-  record(key, str->get());
-  return str->get();
+  record(key, value);
+  return value;
+}
+
+std::vector<std::string> Reader::strings(const std::string& key) {
+  const toml::node* n = node(key);
+  std::vector<std::string> out;
+  if (!n) return out;
+  const auto* array = n->as_array();
+  std::string text;
+  for (size_t k = 0; array && k < array->size(); ++k) {
+    const auto* item = array->get(k)->as_string();
+    if (!item) {
+      array = nullptr;
+      break;
+    }
+    out.push_back(item->get());
+    text += (text.empty() ? "" : ", ") + item->get();
+  }
+  if (!array) {
+    error(key, "expected an array of strings [\"a\", \"b\", ...]");
+    return {};
+  }
+  record(key, "[" + text + "]");
+  return out;
 }
 
 std::vector<double> Reader::numbers(const std::string& key) {

@@ -30,6 +30,7 @@ struct ReadKey {
 struct ReadContext {
   Diagnostics diagnostics;
   std::map<std::string, double> params;
+  std::map<std::string, std::string> words;  // the [params] with `choices`: their words
   std::vector<ReadKey> read;
   std::vector<std::string> files;  // in the order read (an included file first)
 };
@@ -43,13 +44,15 @@ class Reader {
   double number(const std::string& key);
   int integer(const std::string& key);
   bool flag(const std::string& key);
-  std::string text(const std::string& key);  // String or Choice
+  // String or Choice; a Choice written as the name of a word parameter takes its word.
+  std::string text(const std::string& key);
   Eigen::Vector3d vec3(const std::string& key);
   Eigen::Vector4d color(const std::string& key);
   std::vector<int> integers(const std::string& key);
   std::vector<double> numbers(const std::string& key);
   std::vector<Eigen::Vector3d> points(const std::string& key);
   std::vector<Eigen::Vector4d> colors(const std::string& key);
+  std::vector<std::string> strings(const std::string& key);
   // A key the schema marks `animated`: a constant as number()/vec3() read it, or keyframes.
   sim::Keyframes<double> track(const std::string& key);
   sim::Keyframes<Eigen::Vector3d> vec3Track(const std::string& key);

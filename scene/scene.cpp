@@ -121,12 +121,23 @@ void readParams(ReadContext& c, const toml::table& tree, Scene& scene) {
       continue;
     }
     Reader r(c, *node->as_table(), path, spec.keys);
+    if (r.has("choices")) {  // a word parameter
+      SceneParam p{name, r.text("help"), 0, 0, 0, false, r.strings("choices"), r.text("default")};
+      if (std::find(p.choices.begin(), p.choices.end(), p.word) == p.choices.end())
+        r.error("default", "'" + p.word + "' is not one of its own `choices`");
+      r.finish();
+      c.words[name] = p.word;
+      scene.params.push_back(p);
+      continue;
+    }
     SceneParam p{name,
                  r.text("help"),
                  r.number("default"),
                  r.number("min"),
                  r.number("max"),
-                 r.flag("integer")};
+                 r.flag("integer"),
+                 {},
+                 ""};
     if (p.value < p.min || p.value > p.max) r.error("default", "outside its own [min, max]");
     if (p.integer && p.value != double(long(p.value))) r.error("default", "not a whole number");
     r.finish();
@@ -312,6 +323,7 @@ Scene SceneSource::build(sim::Simulation& sim, const fs::path& assets) const {
   scene.dt = solver.number("dt");
   scene.substeps = solver.integer("substeps");
   scene.solverReason = solver.text("reason");
+  scene.timelapse = solver.number("timelapse");
   solver.finish();
   sim.setIntegrator(sim::parseIntegrator(scene.integrator));
 
@@ -324,6 +336,7 @@ Scene SceneSource::build(sim::Simulation& sim, const fs::path& assets) const {
           &scene.events,
           &scene.fields,
           &scene.colliderShapes};
+  b.merges = &scene.merges;
   readEntries(c, tree_, *findTable("sets"), setKinds(), b);
   // The generic view's per-set look, in the order the sets were made.
   for (const auto& [name, node] : inFileOrder(c, tableAt(c, tree_, "sets", "sets"))) {
@@ -375,7 +388,8 @@ Scene SceneSource::build(sim::Simulation& sim, const fs::path& assets) const {
   look.finish();
 
   Reader acc(c, tableAt(c, tree_, "accuracy", "accuracy"), "accuracy", findTable("accuracy")->keys);
-  scene.accuracy = {acc.text("measure"), acc.text("size_name"), acc.number("tolerance")};
+  scene.accuracy = {acc.text("measure"), acc.text("size_name"), acc.number("tolerance"),
+                    acc.integer("reference_substeps")};
   acc.finish();
 
   c.diagnostics.throwIfAny();

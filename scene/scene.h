@@ -14,6 +14,7 @@
 
 #include "scene/diagnostics.h"
 #include "scene/kinds.h"
+#include "scene/merges.h"
 #include "scene/reader.h"
 #include "sim/emitter.h"
 
@@ -23,6 +24,8 @@ struct SceneParam {
   std::string name, help;
   double value = 0, min = 0, max = 0;
   bool integer = false;
+  std::vector<std::string> choices;  // a word parameter: its words (value unused)
+  std::string word;                  // and its word
 };
 
 // A particle set or an emitter as the generic view draws it.
@@ -58,6 +61,7 @@ struct Look {
 struct Accuracy {
   std::string measure, sizeName;
   double tolerance = 1e-3;
+  int referenceSubsteps = 256;
 };
 
 // A built scene. `sim` is the caller's: build() fills it.
@@ -69,6 +73,8 @@ struct Scene {
   std::string solverReason;  // [solver] reason: empty when the sweep chose the solver
   double dt = 1.0 / 30;
   int substeps = 0;  // a frame's solver steps; 0: from dt
+  // Simulated seconds per video second.
+  double timelapse = 1;
   std::vector<SceneParam> params;
   std::vector<ReadKey> keys;  // every key read, dotted (list --params, --set)
   std::vector<SetLook> sets;
@@ -79,6 +85,7 @@ struct Scene {
   std::vector<TimedEvent> events;                       // by time, in the order written
   std::vector<const sim::VectorField*> fields;          // the voxel fields (overlay)
   std::vector<ColliderShape> colliderShapes;            // boxes and meshes, for the generic view
+  std::vector<std::shared_ptr<Merge>> merges;           // merge colliders (scene/merges.h)
   Look look;
   Accuracy accuracy;
 };

@@ -55,6 +55,8 @@ const char* typeName(Type type) {
       return "[numbers]";
     case Type::Colors:
       return "[[r, g, b, a], ...]";
+    case Type::Strings:
+      return "[strings]";
   }
   return "?";
 }
@@ -137,11 +139,14 @@ const std::vector<TableSpec>& tables() {
       {"params",
        "named numbers the rest of the scene may use in expressions, and `--set NAME=X` changes",
        true,
-       {number("default", kRequired, -kInf, kInf, "", "the value"),
+       {number("default", kRequired, -kInf, kInf, "", "the value (with `choices`: one of them)"),
         number("min", "-1e300", -kInf, kInf, "", "smallest value --set accepts"),
         number("max", "1e300", -kInf, kInf, "", "largest value --set accepts"),
         keyOf("integer", Type::Bool, "false", "a whole number"),
-        keyOf("help", Type::String, "", "what it means")},
+        keyOf("help", Type::String, "", "what it means"),
+        keyOf("choices", Type::Strings, "[]",
+              "a word parameter: the words --set accepts; a choice key written as the "
+              "parameter's name takes its word")},
        {}},
       {"sets",
        "particle sets, made in the order written (their particles are numbered in that order)",
@@ -169,12 +174,16 @@ const std::vector<TableSpec>& tables() {
                 "solver steps a frame, whatever the frame rate (0: from dt)"),
         keyOf("reason", Type::String, "",
               "why this solver, when it was not chosen by `opensim bench demos`'s sweep (empty: "
-              "it was, the cheapest that meets [accuracy], and a test checks it)")},
+              "it was, the cheapest that meets [accuracy], and a test checks it)"),
+        number("timelapse", "1", 1e-6, 1e6, "",
+               "simulated seconds per video second (a slow process shown faster)")},
        {}},
       {"look",
        "how the scene is drawn",
        false,
-       {choiceOf("view", {"orbit", "rope-swing", "charges-axis", "cloth-rail"},
+       {choiceOf("view",
+                 {"orbit", "rope-swing", "charges-axis", "cloth-rail", "two-body-orbit", "bounce",
+                  "turntable"},
                  "the view: 'orbit' draws every set by its style under an orbiting camera; others "
                  "are named components"),
         number("size", "100", 1e-9, kInf, "length",
@@ -206,14 +215,19 @@ const std::vector<TableSpec>& tables() {
       {"accuracy",
        "how the scene measures its error (`--tolerance`, `opensim bench demos`)",
        false,
-       {choiceOf("measure", {"deviation", "rms-radius", "extent"},
+       {choiceOf("measure",
+                 {"deviation", "rms-radius", "extent", "energy-and-deviation", "mean-radius"},
                  "deviation: max particle distance from a fine RK4 run, divided by look.size; "
                  "rms-radius: the RMS distance from the origin against the fine run's, "
                  "relatively (a chaotic cloud's size); extent (chaotic scenes): the relative "
                  "difference of the RMS distance of the particles from their centroid, run "
-                 "against that fine run"),
+                 "against that fine run; energy-and-deviation: the larger of the energy drift "
+                 "|E - E0| / |E0| (0 once a merge took energy away) and deviation; mean-radius: "
+                 "|mean distance from the origin - the fine run's| / look.size"),
         keyOf("size_name", Type::String, "the scene's size", "what look.size is, for reports"),
-        number("tolerance", "0.001", 1e-12, 1, "", "the error the default solver keeps")},
+        number("tolerance", "0.001", 1e-12, 1, "", "the error the default solver keeps"),
+        integer("reference_substeps", "256", 1, 100000,
+                "sub-steps a frame of the RK4 reference run (fewer for a slow scene)")},
        {}},
   };
   return specs;
@@ -265,6 +279,8 @@ std::string jsonType(const KeySpec& k) {
              number + "}";
     case Type::Colors:
       return R"("type": "array", "items": {"type": "array", "minItems": 3, "maxItems": 4, "items": {"type": "number", "minimum": 0, "maximum": 1}})";
+    case Type::Strings:
+      return R"("type": "array", "items": {"type": "string"})";
   }
   return "";
 }

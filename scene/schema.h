@@ -26,6 +26,7 @@ enum class Type {
   Points,    // [[x, y, z], ...]
   Numbers,   // [a, b, ...]
   Colors,    // [[r, g, b, a], ...]
+  Strings,   // ["a", "b", ...]
 };
 const char* typeName(Type type);
 

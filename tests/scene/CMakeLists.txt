@@ -3,6 +3,7 @@
 find_package(nlohmann_json REQUIRED)
 add_executable(opensim_scene_tests emitters_test.cpp scene_files_test.cpp commands_test.cpp
   thesis_listing_test.cpp effects_test.cpp)
+target_sources(opensim_scene_tests PRIVATE same_run_test.cpp)
 target_link_libraries(opensim_scene_tests PRIVATE opensim::app opensim::scenes nlohmann_json::nlohmann_json
                       GTest::gtest_main opensim_warnings)
 target_compile_definitions(opensim_scene_tests PRIVATE
