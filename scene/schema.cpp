@@ -221,9 +221,10 @@ const std::vector<TableSpec>& tables() {
                  "rms-radius: the RMS distance from the origin against the fine run's, "
                  "relatively (a chaotic cloud's size); extent (chaotic scenes): the relative "
                  "difference of the RMS distance of the particles from their centroid, run "
-                 "against that fine run; energy-and-deviation: the larger of the energy drift "
-                 "|E - E0| / |E0| (0 once a merge took energy away) and deviation; mean-radius: "
-                 "|mean distance from the origin - the fine run's| / look.size"),
+                 "against that fine run; energy-and-deviation: the larger of the relative energy "
+                 "drift (0 once a merge took energy away) and deviation; mean-radius: the "
+                 "difference of the mean distance from the origin from the fine run's, over "
+                 "look.size"),
         keyOf("size_name", Type::String, "the scene's size", "what look.size is, for reports"),
         number("tolerance", "0.001", 1e-12, 1, "", "the error the default solver keeps"),
         integer("reference_substeps", "256", 1, 100000,

@@ -16,6 +16,7 @@ gtest_discover_tests(opensim_scene_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT
 # in the ASan/UBSan pass (label sanitized) once the debug build preset lists this target
 # (not yet: its ASan build was not measured to the end).
 add_executable(opensim_scene_reader_tests reader_test.cpp toml_text_test.cpp)
+target_sources(opensim_scene_reader_tests PRIVATE components_test.cpp)
 target_link_libraries(opensim_scene_reader_tests PRIVATE opensim::scenes GTest::gtest_main
                       opensim_warnings)
 target_compile_definitions(opensim_scene_reader_tests PRIVATE
