@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "demos/drawing.h"
 #include "demos/field_drawing.h"
@@ -138,6 +140,9 @@ void drawPredictedOrbit(render::Renderer& r, const KeplerOrbit& o, double t) {
 void twoBodyOrbitView(const SceneDemo& demo, DrawContext& c) {
   auto& r = c.renderer;
   const auto& ps = demo.particles();
+  if (ps.size() < 2)
+    throw std::runtime_error("view 'two-body-orbit' draws particles 0 and 1; the scene has " +
+                             std::to_string(ps.size()));
   const auto& merges = demo.scene().merges;
   // The sun is as large as the distance the planet falls in at; merged: since when.
   const double impact = merges.empty() ? 1.0 : merges.front()->distance;
@@ -244,6 +249,7 @@ void drawGlassTriangle(render::Renderer& r, const sim::Mesh& mesh, const std::ar
 void bounceView(const SceneDemo& demo, DrawContext& c) {
   auto& r = c.renderer;
   const auto x = toFloat(demo.particles().positions());
+  if (x.empty()) throw std::runtime_error("view 'bounce' follows particle 0; the scene has none");
   const render::Vec3f& first = x.front();
   // Frame the triangle and the fall, follow the particle as it travels along +z, sway.
   const render::Vec3f target(0, 0.55f * 50 + 0.45f * std::min(first.y(), 70.0f),
