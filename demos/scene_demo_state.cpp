@@ -80,7 +80,8 @@ void SceneDemo::saveExtra(StateWriter& out) const {
     if (e.random) writeRandom(out, e.random->state());
   }
   out.u64(history_.size());
-  for (const auto& frame : history_) out.matrix(frame.cast<double>());
+  for (const auto& frame : history_) out.matrix(frame.cast<double>());  // floats: exact
+  for (const auto& merge : scene_.merges) out.vector(merge->times);
 }
 
 void SceneDemo::restoreExtra(StateReader& in) {
@@ -102,6 +103,8 @@ void SceneDemo::restoreExtra(StateReader& in) {
     in.matrix(frame, "trail frame");
     history_.push_back(frame.cast<float>());
   }
+  for (const auto& merge : scene_.merges)
+    merge->times = in.doubles(merge->times.size(), "merge times");
 }
 
 }  // namespace opensim::demos

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "demos/body_views.h"
 #include "demos/drawing.h"
 #include "demos/field_drawing.h"
 #include "demos/scene_demo.h"
@@ -330,6 +331,9 @@ constexpr NamedView kViews[] = {
     {"water-pool", waterPoolView},            // demos/water_fire_views.cpp
     {"explosion-cloud", explosionCloudView},  // demos/water_fire_views.cpp
     {"volcano", volcanoView},                 // demos/water_fire_views.cpp
+    {"two-body-orbit", twoBodyOrbitView},  // body_views.h
+    {"bounce", bounceView},
+    {"turntable", turntableView},
 };
 
 }  // namespace
