@@ -7,12 +7,12 @@
 #include <string>
 
 #include "image/image.h"
-#include "temp_dir.h"
+#include "tests/support/temp_folder.h"
 
 namespace opensim::image {
 namespace {
 
-using testing::TempDir;
+using TempDir = opensim::testing::TempFolder;
 
 void appendBigEndian32(std::string& s, std::uint32_t v) {
   for (int i = 3; i >= 0; --i) s += static_cast<char>((v >> (8 * i)) & 255);
