@@ -58,6 +58,15 @@ int samplesPerPixel(std::uint8_t colorType) {
 // in the file before stb_image sees it. Empty IDATs (legal, and carrying nothing) are dropped:
 // stb_image copies their 0 bytes to a null buffer, UB by the letter
 // (fuzz/corpus/png_reader/stb_memcpy_null_zero_length).
+void checkImageSize(long long w, long long h, const std::string& name) {
+  if (w <= kMaxImageSide && h <= kMaxImageSide && w * h <= kMaxImagePixels) return;
+  throw ImageError(name + ": " + std::to_string(w) + "x" + std::to_string(h) +
+                   " pixels is over the limit (" + std::to_string(kMaxImageSide) +
+                   " a side, 8192x8192 in all)");
+}
+
+// The declared size is checked first (in IHDR, before the rest of the file): an image too
+// large is said to be so, whatever else is wrong with the file.
 PngLayout checkPngChunks(std::string& bytes, const std::string& name) {
   static constexpr std::string_view kSignature{"\x89PNG\r\n\x1a\n", 8};
   PngLayout layout;
@@ -78,6 +87,7 @@ PngLayout checkPngChunks(std::string& bytes, const std::string& name) {
                        std::to_string(left) + " from there");
     }
     if (type == "IHDR" && length == 13) {
+      checkImageSize(bigEndian32(bytes, at + 8), bigEndian32(bytes, at + 12), name);
       layout.bitsPerPixel = std::uint64_t(std::uint8_t(bytes[at + 16])) *
                             samplesPerPixel(std::uint8_t(bytes[at + 17]));
     } else if (type == "IDAT" && length == 0) {
@@ -152,11 +162,7 @@ Image loadImage(const std::filesystem::path& path) {
   if (!stbi_info_from_memory(data, size, &w, &h, &channels)) {
     throw ImageError(path.string() + ": not a readable image (" + stbi_failure_reason() + ")");
   }
-  if (w > kMaxImageSide || h > kMaxImageSide || static_cast<long long>(w) * h > kMaxImagePixels) {
-    throw ImageError(path.string() + ": " + std::to_string(w) + "x" + std::to_string(h) +
-                     " pixels is over the limit (" + std::to_string(kMaxImageSide) +
-                     " a side, 8192x8192 in all)");
-  }
+  checkImageSize(w, h, path.string());
   if (stbi_is_16_bit_from_memory(data, size)) {
     throw ImageError(path.string() +
                      ": 16 bits per channel; only 8-bit images are read "

@@ -37,7 +37,9 @@ fs::path emptyFolder(const std::string& name) {
 }
 
 TEST(SceneCommands, CheckPassesEveryBuiltInScene) {
-  for (const auto& e : fs::directory_iterator(OPENSIM_SOURCE_DIR "/scenes")) {
+  // scenes/scale/ too: its scenes are not in the list, but they are scene files to check.
+  for (const auto& e : fs::recursive_directory_iterator(OPENSIM_SOURCE_DIR "/scenes")) {
+    if (e.path().extension() != ".toml") continue;
     const ProgramRun r = run("check " + e.path().string());
     EXPECT_EQ(r.exitCode, 0) << r.output;
   }
