@@ -12,7 +12,6 @@
 namespace opensim::demos {
 namespace fs = std::filesystem;
 
-
 namespace {
 
 const DemoInfo* byFile(const std::deque<DemoInfo>& list, const fs::path& file) {

@@ -331,7 +331,7 @@ constexpr NamedView kViews[] = {
     {"water-pool", waterPoolView},            // demos/water_fire_views.cpp
     {"explosion-cloud", explosionCloudView},  // demos/water_fire_views.cpp
     {"volcano", volcanoView},                 // demos/water_fire_views.cpp
-    {"two-body-orbit", twoBodyOrbitView},  // body_views.h
+    {"two-body-orbit", twoBodyOrbitView},     // body_views.h
     {"bounce", bounceView},
     {"turntable", turntableView},
 };
