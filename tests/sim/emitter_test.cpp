@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "sim/task_pool.h"
 
@@ -155,19 +156,22 @@ namespace {
 // spread lifetimes, so deaths and births land in every part each step: the same bytes on one
 // thread and on three.
 TEST(Emitter, ALargePoolIsTheSameOnAnyThreadCount) {
-  auto runWith = [](int threads) {
+  // Under the sanitizers (OPENSIM_SANITIZED, the CI's second pass) 70,000: still two parts of
+  // the ageing, at a third of the time (200,000 took over 5 minutes there).
+  const int pool = std::getenv("OPENSIM_SANITIZED") ? 70000 : 200000;
+  auto runWith = [pool](int threads) {
     setThreadCount(threads);
     ParticleSystem ps;
     EmitterSpec spec;
-    spec.capacity = 200000;
-    spec.burst = 200000;
+    spec.capacity = pool;
+    spec.burst = pool;
     spec.respawn = true;
     spec.lifetime = 0.4;
     spec.lifetimeSpread = 0.3;
     spec.velocity = EmitterSpec::Velocity::Sphere;
     Emitter e(ps, spec);
     run(ps, e, 1);
-    EXPECT_GT(e.born(), 400000);  // every slot died and was born again at least once
+    EXPECT_GT(e.born(), 2 * pool);  // every slot died and was born again at least once
     return ps;
   };
   const ParticleSystem one = runWith(1), three = runWith(3);
