@@ -58,9 +58,16 @@ void addSet(Reader& r, Build& b, const std::vector<Eigen::Vector3d>& positions,
   };
   const bool ownMass = sized("masses", masses.size()), ownCharge = sized("charges", charges.size()),
              ownVelocity = sized("velocities", velocities.size());
+  // One resize for the set (one add() a particle reallocates every array each time).
+  Eigen::Matrix3Xd x(3, n);
+  for (int i = 0; i < n; ++i) x.col(i) = positions[size_t(i)];
+  ps.addMany(x, mass);
   for (int i = 0; i < n; ++i) {
-    ps.add(positions[size_t(i)], ownVelocity ? velocities[size_t(i)] : velocity,
-           ownMass ? masses[size_t(i)] : mass, ownCharge ? charges[size_t(i)] : charge);
+    const int p = first + i;
+    if (ownMass) ps.setMass(p, masses[size_t(i)]);
+    if (ownCharge || charge != 0) ps.setCharge(p, ownCharge ? charges[size_t(i)] : charge);
+    const Eigen::Vector3d& v = ownVelocity ? velocities[size_t(i)] : velocity;
+    if (!v.isZero(0.0)) ps.setVelocity(p, v);
   }
   // A random start velocity each, uniform in a ball (the same seed, the same velocities).
   if (const double speed = r.number("velocity_random"); speed > 0) {

@@ -19,9 +19,11 @@ Emitter::Emitter(ParticleSystem& ps, EmitterSpec spec)
   bornPosition_.assign(size_t(spec_.capacity), Eigen::Vector3d::Zero());
   bornVelocity_.assign(size_t(spec_.capacity), Eigen::Vector3d::Zero());
   for (int k = spec_.capacity - 1; k >= 0; --k) free_.push_back(k);
-  const Eigen::Vector3d at = spec_.position.at(now);
+  // The whole pool in one resize: one add() a slot reallocates every array each time, which
+  // is quadratic wherever realloc copies (ASan's always does).
+  ps.addMany(spec_.position.at(now).replicate(1, spec_.capacity), spec_.mass);
   for (int k = 0; k < spec_.capacity; ++k) {
-    ps.add(at, Eigen::Vector3d::Zero(), spec_.mass, spec_.charge);
+    if (spec_.charge != 0) ps.setCharge(first_ + k, spec_.charge);
     ps.block(first_ + k);
   }
   if (spec_.start <= now) {

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 
 #include "sim/task_pool.h"
 
@@ -156,9 +155,7 @@ namespace {
 // spread lifetimes, so deaths and births land in every part each step: the same bytes on one
 // thread and on three.
 TEST(Emitter, ALargePoolIsTheSameOnAnyThreadCount) {
-  // Under the sanitizers (OPENSIM_SANITIZED, the CI's second pass) 70,000: still two parts of
-  // the ageing, at a third of the time (200,000 took over 5 minutes there).
-  const int pool = std::getenv("OPENSIM_SANITIZED") ? 70000 : 200000;
+  const int pool = 200000;
   auto runWith = [pool](int threads) {
     setThreadCount(threads);
     ParticleSystem ps;
