@@ -72,6 +72,8 @@ void printListJson(const std::string& paramsOf) {
       nlohmann::json q{{"key", p.key}, {"default", p.defaultText()}, {"help", p.help}};
       if (p.kind == od::ParamSpec::Kind::Choice) {
         q["choices"] = p.choices;
+      } else if (p.kind == od::ParamSpec::Kind::Text) {
+        q["type"] = p.type;
       } else {
         q["min"] = p.min;
         q["max"] = p.max;
@@ -145,11 +147,23 @@ std::string closestMiss(const od::SolverChoice& choice) {
   return text;
 }
 
+// Whether `--set` names the solver (then a scene's [solver] tolerance does not choose it).
+bool setsSolver(const od::DemoInfo& d, const std::vector<std::string>& settings) {
+  for (const std::string& s : od::settingsFor(d, settings)) {
+    const std::string key = s.substr(0, s.find('='));
+    for (const char* k : {"integrator", "dt", "substeps"})
+      if (key == k || key == std::string("solver.") + k) return true;
+  }
+  return false;
+}
+
 // The --tolerance values: "X" for every demo, "NAME=X" for one (the demos' measures differ,
-// so `render all` may want one each). Returns the tolerance per demo being rendered; a demo
+// so `render all` may want one each), then a scene's [solver] tolerance for a demo with none
+// whose solver `--set` does not name. Returns the tolerance per demo being rendered; a demo
 // with none keeps its default solver.
 std::map<std::string, double> tolerancesFor(const std::vector<const od::DemoInfo*>& demos,
-                                            const std::vector<std::string>& items) {
+                                            const std::vector<std::string>& items,
+                                            const std::vector<std::string>& settings) {
   std::map<std::string, double> out;
   std::optional<double> everyDemo;
   for (const auto& item : items) {
@@ -169,15 +183,19 @@ std::map<std::string, double> tolerancesFor(const std::vector<const od::DemoInfo
   }
   if (everyDemo)
     for (const od::DemoInfo* d : demos) out.emplace(d->name, *everyDemo);
+  for (const od::DemoInfo* d : demos)
+    if (d->accuracy.sceneTolerance > 0 && !setsSolver(*d, settings))
+      out.emplace(d->name, d->accuracy.sceneTolerance);
   return out;
 }
 
-// --tolerance: each demo's integrator and sub-steps, chosen by the same sweep as
-// `opensim bench demos`, before anything is rendered. Every demo is swept, then any that no
-// setting satisfies are named together.
+// --tolerance or a scene's [solver] tolerance: each demo's integrator and sub-steps, chosen by
+// the same sweep as `opensim bench demos`, before anything is rendered. Every demo is swept,
+// then any that no setting satisfies are named together.
 void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOptions& options,
                    const std::vector<std::string>& toleranceItems) {
-  const auto tolerances = tolerancesFor(demos, toleranceItems);
+  const auto tolerances = tolerancesFor(demos, toleranceItems, options.settings);
+  if (tolerances.empty()) return;
   const od::Assets assets = od::Assets::locate();
   std::string missed;
   for (const od::DemoInfo* d : demos) {
@@ -188,7 +206,7 @@ void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOpti
     if (od::verbosity() != od::Verbosity::Quiet)
       std::fprintf(stderr,
                    "opensim: %s: trying each integrator at 1 to 64 sub-steps a frame "
-                   "for --tolerance %s ...\n",
+                   "for tolerance %s ...\n",
                    d->name.c_str(), toleranceText(tolerance).c_str());
     od::ChoiceRequest request{tolerance, options.fps, seconds,
                               od::settingsFor(*d, options.settings)};
@@ -204,7 +222,7 @@ void chooseSolvers(const std::vector<const od::DemoInfo*>& demos, od::RenderOpti
     }
   }
   if (!missed.empty()) {
-    throw od::ParamError("--tolerance: no integrator within 64 sub-steps a frame meets it for" +
+    throw od::ParamError("tolerance: no integrator within 64 sub-steps a frame meets it for" +
                          missed + "\nTry a larger tolerance, or leave these demos out");
   }
 }
@@ -261,7 +279,7 @@ int runRender(const std::vector<std::string>& names, od::RenderOptions options,
     }
   }
   od::PlotRecorder{options.plots};  // throws naming an unknown plot
-  if (!tolerance.empty()) chooseSolvers(demos, options, tolerance);
+  chooseSolvers(demos, options, tolerance);
   const auto results = od::wantsTiles(options) ? od::renderTiledDemos(demos, options)
                                                : od::renderDemos(demos, options);
   od::writeGallery(options.out);
@@ -432,6 +450,7 @@ int main(int argc, char** argv) {
     if (chunks.active()) {
       if (!stills.empty() || !tolerance.empty())
         throw od::ParamError("--frames: --stills and --tolerance are not for chunked renders");
+      chooseSolvers(selectDemos(names), options, {});  // a scene's own tolerance: as one render
       exitCode = od::renderChunk(names, options, show, chunks);
       return;
     }

@@ -109,6 +109,9 @@ struct ErrorMeasure {
   // solver_choice_test.cpp checks it). Otherwise why the default was chosen without the
   // sweep (its reference runs may cost minutes); the demo's own tests then back the reason.
   std::string solverReason;
+  // A scene's [solver] tolerance: each render picks its solver by the sweep at this error, as
+  // `--tolerance X` does (0: none; the scene's own integrator and steps are used).
+  double sceneTolerance = 0;
 };
 
 struct DemoInfo {

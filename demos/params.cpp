@@ -41,11 +41,12 @@ double parseNumber(const std::string& demo, const ParamSpec& spec, const std::st
 }  // namespace
 
 std::string ParamSpec::defaultText() const {
-  return kind == Kind::Choice ? choices.front() : formatNumber(defaultValue);
+  return kind == Kind::Choice || kind == Kind::Text ? choices.front() : formatNumber(defaultValue);
 }
 
 std::string ParamSpec::rangeText() const {
   if (kind == Kind::Choice) return "one of " + join(choices, ", ");
+  if (kind == Kind::Text) return type;
   const char* what = kind == Kind::Integer ? "a whole number in " : "a number in ";
   return what + ("[" + formatNumber(min) + ", " + formatNumber(max) + "]");
 }
@@ -68,12 +69,17 @@ ParamSpec choice(std::string key, std::vector<std::string> choices, std::string 
   return {std::move(key), std::move(help), ParamSpec::Kind::Choice, 0, 0, 0, std::move(choices)};
 }
 
+ParamSpec text(std::string key, std::string defaultText, std::string type, std::string help) {
+  return {std::move(key),           std::move(help), ParamSpec::Kind::Text, 0, 0, 0,
+          {std::move(defaultText)}, std::move(type)};
+}
+
 Params Params::resolve(const std::string& demo, const std::vector<ParamSpec>& specs,
                        const std::vector<std::string>& assignments) {
   Params p;
   for (const auto& spec : specs) {
     p.order_.push_back(spec.key);
-    if (spec.kind == ParamSpec::Kind::Choice) {
+    if (spec.kind == ParamSpec::Kind::Choice || spec.kind == ParamSpec::Kind::Text) {
       p.texts_[spec.key] = spec.choices.front();
     } else {
       p.numbers_[spec.key] = spec.defaultValue;
@@ -92,7 +98,9 @@ Params Params::resolve(const std::string& demo, const std::vector<ParamSpec>& sp
       throw ParamError(demo + ": unknown parameter '" + key +
                        "'; valid parameters: " + join(keys, ", "));
     }
-    if (spec->kind == ParamSpec::Kind::Choice) {
+    if (spec->kind == ParamSpec::Kind::Text) {
+      p.texts_[key] = value;
+    } else if (spec->kind == ParamSpec::Kind::Choice) {
       if (std::find(spec->choices.begin(), spec->choices.end(), value) == spec->choices.end()) {
         throw ParamError(demo + ": parameter '" + key + "': '" + value +
                          "' is not valid; expected " + spec->rangeText());

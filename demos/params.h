@@ -16,12 +16,15 @@ class ParamError : public std::invalid_argument {
 };
 
 struct ParamSpec {
-  enum class Kind { Real, Integer, Choice };
+  // Text: any value, checked by whoever reads it (a scene's vectors, colours, strings and
+  // keyframes are checked by the scene when it is built, with the key's place).
+  enum class Kind { Real, Integer, Choice, Text };
   std::string key;
   std::string help;
   Kind kind = Kind::Real;
   double defaultValue = 0, min = 0, max = 0;  // Real and Integer
-  std::vector<std::string> choices;           // Choice: choices[0] is the default
+  std::vector<std::string> choices;           // Choice: choices[0] is the default; Text: it
+  std::string type;                           // Text: what the value is, e.g. "vec3"
 
   std::string defaultText() const;
   std::string rangeText() const;  // "[0, 100]" or "one of euler, rk4"
@@ -30,6 +33,7 @@ struct ParamSpec {
 ParamSpec real(std::string key, double defaultValue, double min, double max, std::string help);
 ParamSpec integer(std::string key, int defaultValue, int min, int max, std::string help);
 ParamSpec choice(std::string key, std::vector<std::string> choices, std::string help);
+ParamSpec text(std::string key, std::string defaultText, std::string type, std::string help);
 
 class Params {
  public:

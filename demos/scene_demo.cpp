@@ -40,13 +40,14 @@ std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
   out.push_back(stepParam(s.dt));
   for (const auto& k : s.keys) {
     if (k.dotted.starts_with("params.") || k.dotted == "solver.integrator" ||
-        k.dotted == "solver.dt" || k.dotted.ends_with(".kind"))
+        k.dotted == "solver.dt" || k.dotted.ends_with(".kind") || k.dotted == "include")
       continue;
     using scene::Type;
     const auto& spec = k.spec;
-    if (spec.type == Type::Number) {
+    const bool keyframed = k.value == "keyframes";  // a number given as keyframes
+    if (spec.type == Type::Number && !keyframed) {
       out.push_back(real(k.dotted, std::stod(k.value), spec.min, spec.max, spec.help));
-    } else if (spec.type == Type::Integer) {
+    } else if (spec.type == Type::Integer && !keyframed) {
       out.push_back(integer(k.dotted, toInt(std::stod(k.value)), toInt(spec.min), toInt(spec.max),
                             spec.help));
     } else if (spec.type == Type::Choice) {
@@ -56,6 +57,8 @@ std::vector<ParamSpec> paramsOf(const scene::Scene& s) {
       out.push_back(choice(k.dotted, choices, spec.help));
     } else if (spec.type == Type::Bool) {
       out.push_back(choice(k.dotted, {k.value, k.value == "true" ? "false" : "true"}, spec.help));
+    } else {  // vectors, colours, strings, lists: TOML, checked when the scene is built
+      out.push_back(text(k.dotted, k.value, scene::typeName(spec.type), spec.help));
     }
   }
   return out;
@@ -86,6 +89,7 @@ ErrorMeasure measureOf(const scene::Scene& s) {
         s.accuracy.tolerance);
   }
   m.solverReason = s.solverReason;
+  m.sceneTolerance = s.solverTolerance;
   m.referenceSubsteps = s.accuracy.referenceSubsteps;
   return m;
 }

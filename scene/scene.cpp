@@ -323,6 +323,7 @@ Scene SceneSource::build(sim::Simulation& sim, const fs::path& assets) const {
   scene.dt = solver.number("dt");
   scene.substeps = solver.integer("substeps");
   scene.solverReason = solver.text("reason");
+  scene.solverTolerance = solver.number("tolerance");
   scene.timelapse = solver.number("timelapse");
   solver.finish();
   sim.setIntegrator(sim::parseIntegrator(scene.integrator));

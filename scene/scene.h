@@ -71,7 +71,8 @@ struct Scene {
   double length = 10;
   std::vector<double> stills;
   std::string integrator;
-  std::string solverReason;  // [solver] reason: empty when the sweep chose the solver
+  std::string solverReason;    // [solver] reason: empty when the sweep chose the solver
+  double solverTolerance = 0;  // [solver] tolerance: renders choose the solver at it (0: none)
   double dt = 1.0 / 30;
   int substeps = 0;  // a frame's solver steps; 0: from dt
   // Simulated seconds per video second.

@@ -176,7 +176,12 @@ const std::vector<TableSpec>& tables() {
               "why this solver, when it was not chosen by `opensim bench demos`'s sweep (empty: "
               "it was, the cheapest that meets [accuracy], and a test checks it)"),
         number("timelapse", "1", 1e-6, 1e6, "",
-               "simulated seconds per video second (a slow process shown faster)")},
+               "simulated seconds per video second (a slow process shown faster)"),
+        number("tolerance", "0", 0, 1, "",
+               "an error to keep: `opensim render` picks the cheapest integrator and sub-steps "
+               "that keep it by measurement, as `--tolerance X` does ([accuracy] says how the "
+               "error is measured); `integrator`, `dt` and `substeps` stay what `check`, "
+               "`bench` and the golden stills use, and a `--set` of the solver wins. 0: none")},
        {}},
       {"look",
        "how the scene is drawn",

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 
 #include "demos/demo.h"
+#include "demos/scene_demo.h"
 #include "image/image.h"
 #include "sim/integrator.h"
 #include "tests/program/program_run.h"
@@ -175,6 +177,37 @@ TEST(Program, ToleranceRefusesAChosenSettingAndAnImpossibleTolerance) {
   }
   EXPECT_FALSE(fs::exists(out / "rope")) << "nothing rendered on bad input";
   EXPECT_FALSE(fs::exists(out / "collision")) << "nothing rendered on bad input";
+}
+
+// A scene's `[solver] tolerance` is `--tolerance` written in the file: the same sweep, the
+// same pick, the same frames; a `--set` of the solver wins over it.
+TEST(Program, ASceneToleranceChoosesTheSolverAsTheOptionDoes) {
+  const fs::path out = freshFolder("scene_tolerance");
+  fs::create_directories(out);
+  const fs::path scene = out / "strict_rope.toml";
+  std::ofstream(scene) << "include = \"" << (od::locateScenes() / "rope.toml").string()
+                       << "\"\n[solver]\ntolerance = 1e-5\n";
+  const std::string size = " --seconds 1 --width 96 --height 54 --no-video --stills 0.5 --out ";
+  const ProgramRun file = run("render " + scene.string() + size + (out / "file").string());
+  const ProgramRun option = run("render rope --tolerance 1e-5" + size + (out / "option").string());
+  ASSERT_EQ(file.exitCode, 0) << file.output;
+  ASSERT_EQ(option.exitCode, 0) << option.output;
+  auto chosenLine = [](const std::string& output) {
+    const auto chosen = output.find("<- chosen");
+    if (chosen == std::string::npos) return std::string("(none)");
+    const auto start = output.rfind('\n', chosen) + 1;
+    return output.substr(start, chosen - start);
+  };
+  EXPECT_NE(chosenLine(file.output), "(none)") << file.output;
+  EXPECT_EQ(chosenLine(file.output), chosenLine(option.output)) << file.output << option.output;
+  const auto a = opensim::image::loadImage(out / "file" / "strict_rope" / "strict_rope_00015.png");
+  const auto b = opensim::image::loadImage(out / "option" / "rope" / "rope_00015.png");
+  EXPECT_TRUE(a.rgba == b.rgba) << "the scene's tolerance renders what --tolerance renders";
+
+  const ProgramRun set =
+      run("render " + scene.string() + " --set integrator=rk4" + size + (out / "set").string());
+  EXPECT_EQ(set.exitCode, 0) << set.output;
+  EXPECT_EQ(chosenLine(set.output), "(none)") << "a --set of the solver wins: " << set.output;
 }
 
 TEST(Program, MissingAssetNamesTheFileAndTheRegenerateCommandBeforeWritingAnything) {

@@ -58,6 +58,28 @@ TEST(SceneFiles, ListParamsOffersEveryKeyTheSceneSets) {
   EXPECT_THROW(rope.make({"forces.springs.ks=-1"}, Assets::locate()), ParamError);  // its range
 }
 
+// Vectors, colours and strings are --set as TOML, checked by the scene with the key named.
+TEST(SceneFiles, SetReachesVectorColourAndTextKeys) {
+  const DemoInfo& rope = findDemo("rope");
+  for (const char* key : {"sets.rope.start", "look.background", "title"})
+    EXPECT_TRUE(std::any_of(rope.params.begin(), rope.params.end(), [&](auto& p) {
+      return p.key == key;
+    })) << key;
+  const auto demo = rope.make(
+      {"sets.rope.start=[0, 50, 0]", "look.background=[1, 0, 0, 1]", "title=A shorter fall"},
+      Assets::locate());
+  const auto& scene = static_cast<const SceneDemo&>(*demo).scene();
+  EXPECT_EQ(demo->simulation().particles().position(0), Eigen::Vector3d(0, 50, 0));
+  EXPECT_EQ(scene.look.background, Eigen::Vector4d(1, 0, 0, 1));
+  EXPECT_EQ(scene.title, "A shorter fall");
+  try {
+    rope.make({"sets.rope.start=[0, 50]"}, Assets::locate());
+    ADD_FAILURE() << "a two-number start was accepted";
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("sets.rope.start"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SceneSchema, EveryViewItAllowsIsImplemented) {
   const auto& look = scene::findTable("look")->keys;
   const auto view = std::find_if(look.begin(), look.end(), [](auto& k) { return k.key == "view"; });
