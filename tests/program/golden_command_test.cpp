@@ -3,7 +3,6 @@
 // with the suite's thresholds, fails a changed one with exit 1 and a difference image, and
 // writes JUnit XML that counts the failure.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -14,6 +13,7 @@
 #include "demos/demo.h"
 #include "image/image.h"
 #include "tests/program/program_run.h"
+#include "tests/support/temp_folder.h"
 
 namespace fs = std::filesystem;
 namespace od = opensim::demos;
@@ -25,9 +25,9 @@ namespace {
 const fs::path kGoldens = OPENSIM_GOLDEN_SOURCE_DIR;
 
 fs::path scratch(const std::string& name) {
-  // One folder per process: ctest runs this suite's tests side by side.
-  const fs::path dir = fs::temp_directory_path() /
-                       ("opensim_golden_command_" + name + "_" + std::to_string(::getpid()));
+  // One folder per process (ctest runs this suite's tests side by side), removed at its exit.
+  static const opensim::testing::TempFolder root("golden_command");
+  const fs::path dir = root / name;
   fs::remove_all(dir);
   return dir;
 }

@@ -192,11 +192,14 @@ TEST(Program, ASceneToleranceChoosesTheSolverAsTheOptionDoes) {
   const ProgramRun option = run("render rope --tolerance 1e-5" + size + (out / "option").string());
   ASSERT_EQ(file.exitCode, 0) << file.output;
   ASSERT_EQ(option.exitCode, 0) << option.output;
+  // The pick: integrator, sub-steps, dt, error (not the columns of cost and time).
   auto chosenLine = [](const std::string& output) {
     const auto chosen = output.find("<- chosen");
     if (chosen == std::string::npos) return std::string("(none)");
-    const auto start = output.rfind('\n', chosen) + 1;
-    return output.substr(start, chosen - start);
+    std::istringstream line(output.substr(output.rfind('\n', chosen) + 1));
+    std::string method, substeps, dt, error;
+    line >> method >> substeps >> dt >> error;
+    return method + " " + substeps + " " + dt + " " + error;
   };
   EXPECT_NE(chosenLine(file.output), "(none)") << file.output;
   EXPECT_EQ(chosenLine(file.output), chosenLine(option.output)) << file.output << option.output;

@@ -1,21 +1,18 @@
 // Writes scene text to a temporary file and builds it, for the scene tests.
 #pragma once
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "scene/scene.h"
+#include "tests/support/temp_folder.h"
 
 namespace opensim::scene::testing {
 
 inline std::filesystem::path writeScene(const std::string& name, const std::string& text) {
-  // One folder per process: ctest runs the scene tests as processes side by side.
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("opensim_scene_tests_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  // One folder per process (ctest runs the scene tests side by side), removed at its exit.
+  static const opensim::testing::TempFolder dir("scene_tests");
   const auto file = dir / (name + ".toml");
   std::ofstream(file) << text;
   return file;

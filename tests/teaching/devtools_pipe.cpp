@@ -25,8 +25,7 @@ HeadlessChromium::HeadlessChromium() {
     const int devnull = ::open("/dev/null", O_WRONLY);
     ::dup2(devnull, 1);
     ::dup2(devnull, 2);
-    const std::string profile =
-        "--user-data-dir=/tmp/opensim_chromium_" + std::to_string(::getpid());
+    const std::string profile = "--user-data-dir=" + profile_.string();
     ::execlp("chromium", "chromium", "--headless", "--no-sandbox", "--disable-gpu",
              "--remote-debugging-pipe", "--autoplay-policy=no-user-gesture-required",
              "--allow-file-access-from-files", "--no-first-run", "--mute-audio", profile.c_str(),
@@ -46,6 +45,8 @@ HeadlessChromium::~HeadlessChromium() {
     ::kill(pid_, SIGTERM);
     ::waitpid(pid_, nullptr, 0);
   }
+  std::error_code ec;
+  std::filesystem::remove_all(profile_, ec);  // the browser's profile, once it has exited
 }
 
 nlohmann::json HeadlessChromium::readMessage(double seconds) {

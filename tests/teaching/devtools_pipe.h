@@ -3,6 +3,9 @@
 // message ending in a NUL byte). No port is opened.
 #pragma once
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -29,6 +32,9 @@ class HeadlessChromium {
  private:
   nlohmann::json readMessage(double seconds);
   int pid_ = -1, toBrowser_ = -1, fromBrowser_ = -1, nextId_ = 1;
+  // Its own profile folder, removed when the browser has exited.
+  std::filesystem::path profile_ =
+      std::filesystem::temp_directory_path() / ("opensim_chromium_" + std::to_string(::getpid()));
   std::string buffer_, sessionId_;
   std::vector<nlohmann::json> events_;
 };
