@@ -10,13 +10,15 @@
 
 #include "tests/program/program_run.h"
 #include "tests/render/video_decode.h"
+#include "tests/support/temp_folder.h"
 
 namespace opensim::testing {
 
 inline std::filesystem::path freshFolder(const std::string& name) {
-  // One per process: ctest runs each test in its own process, several at once.
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("opensim_distributed_" + name + "_" + std::to_string(::getpid()));
+  // One per process (ctest runs each test in its own process, several at once), removed at
+  // its exit.
+  static const TempFolder root("distributed");
+  const auto dir = root / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

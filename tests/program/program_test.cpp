@@ -17,6 +17,7 @@
 #include "sim/integrator.h"
 #include "tests/program/program_run.h"
 #include "tests/render/video_decode.h"
+#include "tests/support/temp_folder.h"
 
 namespace fs = std::filesystem;
 namespace od = opensim::demos;
@@ -27,7 +28,8 @@ using opensim::testing::ProgramRun;
 using opensim::testing::run;
 
 fs::path freshFolder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("opensim_program_test_" + name);
+  static const opensim::testing::TempFolder root("program_test");  // removed at exit
+  const fs::path dir = root / name;
   fs::remove_all(dir);
   return dir;
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "tests/scene/scene_test_support.h"
+#include "tests/support/temp_folder.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -30,7 +31,8 @@ ProgramRun run(const std::string& arguments, const fs::path& in = fs::current_pa
 }
 
 fs::path emptyFolder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("opensim_scene_commands_" + name);
+  static const opensim::testing::TempFolder root("scene_commands");  // removed at exit
+  const fs::path dir = root / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

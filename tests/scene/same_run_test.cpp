@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/temp_folder.h"
+
 namespace {
 namespace fs = std::filesystem;
 
@@ -42,10 +44,8 @@ TEST(BuiltInScenes, ByNameAndByFileWriteTheSameBytes) {
     byName += " " + n;
     byFile += " '" OPENSIM_SOURCE_DIR "/scenes/" + n + ".toml'";
   }
-  const fs::path dir =
-      fs::temp_directory_path() / ("opensim_same_run_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const opensim::testing::TempFolder folder("same_run");
+  const fs::path& dir = folder.path();
   ASSERT_EQ(render(byName, dir / "by_name"), 0) << bytesOf(dir / "by_name.log");
   ASSERT_EQ(render(byFile, dir / "by_file"), 0) << bytesOf(dir / "by_file.log");
   for (const auto& name : names) {
