@@ -51,6 +51,51 @@ void checkOverrides(const toml::table& base, const toml::table& over, const std:
   }
 }
 
+// `text` with line `line` (1-based) emptied, the others kept where they are.
+void blankLine(std::string& text, int line) {
+  size_t start = 0;
+  for (int k = 1; k < line && start != std::string::npos; ++k) {
+    start = text.find('\n', start);
+    if (start != std::string::npos) ++start;
+  }
+  if (start == std::string::npos) return;
+  const size_t end = text.find('\n', start);
+  text.erase(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+// toml++ stops at a file's first syntax error. So that one run names them all, as it does
+// every other error, the text is parsed again with each failing line emptied, while the next
+// error comes on a later line (at most 10; an error inside a multi-line value may be followed
+// by others that only it caused, as a compiler's are).
+toml::table parseText(std::string text, const fs::path& file) {
+  Diagnostics d;
+  int last = 0;
+  for (int k = 0; k < 10; ++k) {
+    Place at;
+    std::string message;
+    if (const auto problem = findTomlTextProblem(text)) {  // before toml++ (toml_text.h)
+      at = {file.string(), problem->line, problem->column};
+      message = problem->message;
+    } else {
+      try {
+        toml::table tree = toml::parse(text, file.string());
+        if (d.empty()) return tree;
+        break;
+      } catch (const toml::parse_error& e) {
+        const auto& s = e.source();
+        at = {file.string(), int(s.begin.line), int(s.begin.column)};
+        message = "TOML syntax: " + std::string(e.description());
+      }
+    }
+    if (at.line <= last) break;
+    d.error(at, "", message);
+    last = at.line;
+    blankLine(text, at.line);
+  }
+  d.throwIfAny();
+  throw errorAt({file.string(), 1, 1}, "", "TOML syntax error");  // one toml++ placed at line 0
+}
+
 toml::table parseFile(const fs::path& file, std::vector<std::string>& files, int depth) {
   if (depth > 8)
     throw errorAt({file.string(), 1, 1}, "include", "includes nest deeper than 8 (a cycle?)");
@@ -58,17 +103,7 @@ toml::table parseFile(const fs::path& file, std::vector<std::string>& files, int
   std::ostringstream bytes;
   bytes << in.rdbuf();
   if (!in) throw errorAt({file.string(), 1, 1}, "", "cannot read the file");
-  const std::string text = bytes.str();
-  if (const auto problem = findTomlTextProblem(text))  // before toml++ (toml_text.h)
-    throw errorAt({file.string(), problem->line, problem->column}, "", problem->message);
-  toml::table tree;
-  try {
-    tree = toml::parse(text, file.string());
-  } catch (const toml::parse_error& e) {
-    const auto& s = e.source();
-    throw errorAt({file.string(), int(s.begin.line), int(s.begin.column)}, "",
-                  "TOML syntax: " + std::string(e.description()));
-  }
+  toml::table tree = parseText(bytes.str(), file);
   const auto* include = tree.get("include");
   if (include && include->is_string() && !include->as_string()->get().empty()) {
     const fs::path base = file.parent_path() / include->as_string()->get();

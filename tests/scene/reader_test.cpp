@@ -71,6 +71,18 @@ TEST(SceneReader, ASyntaxErrorNamesLineAndColumn) {
   EXPECT_NE(e.find("TOML syntax"), std::string::npos) << e;
 }
 
+// Every syntax error of a file at once, not only toml++'s first; a valid line between them
+// is not reported.
+TEST(SceneReader, EverySyntaxErrorIsNamed) {
+  const std::string e = errorsOf("syntaxes",
+                                 "title = \"x\"\n[sets.a]\nkind = = 3\ncount = 4\n"
+                                 "style = \"spheres\n[look]\nsize = 1..5\n");
+  EXPECT_NE(e.find("syntaxes.toml:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("syntaxes.toml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("syntaxes.toml:7:"), std::string::npos) << e;
+  EXPECT_EQ(e.find("syntaxes.toml:4:"), std::string::npos) << e;
+}
+
 TEST(SceneReader, AnUnknownKindSuggestsTheNearest) {
   const std::string e = errorsOf("kind", kBall + "[forces.drag]\nkind = \"viscosty\"\nk = 1\n");
   EXPECT_NE(e.find("forces.drag.kind: 'viscosty' is not valid"), std::string::npos) << e;
