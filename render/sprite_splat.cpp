@@ -42,10 +42,13 @@ const Samples& samplesOf(int count) {
   return count == 4 ? kFour : kCentre;
 }
 
-// Pixels p (along one axis) with a sample p + offset in [lo, hi), clipped to [0, limit).
-inline void coveredRange(const Samples& s, float lo, float hi, int limit, int& first, int& last) {
-  first = std::max(0, int(std::ceil(lo - s.hi)));
-  last = std::min(limit - 1, int(std::ceil(hi - s.lo)) - 1);
+// Pixels p (along one axis) with a sample p + offset in [lo, hi), clipped to [from, to]
+// (clamped as floats, so a sprite far off the frame converts no huge value to int).
+inline void coveredRange(const Samples& s, float lo, float hi, int from, int to, int& first,
+                         int& last) {
+  const float a = float(from), b = float(to) + 1;
+  first = int(std::clamp(std::ceil(lo - s.hi), a, b));
+  last = int(std::clamp(std::ceil(hi - s.lo), a, b)) - 1;
 }
 
 // Bit k set: sample k of pixel p lies in [lo, hi) along x (or y).
@@ -94,11 +97,11 @@ LevelPair levelsFor(const MipChain& tex, float side) {
 }
 
 // One level's bilinear weights and texel offsets for a pixel (GL_REPEAT wrap done).
-struct Footprint {
+struct Bilinear {
   const std::uint8_t* texel[4];
   float weight[4];
 };
-inline Footprint footprintOf(const image::Image& level, const Tap& tx, const Tap& ty, float w) {
+inline Bilinear bilinearOf(const image::Image& level, const Tap& tx, const Tap& ty, float w) {
   const std::uint8_t* r0 = level.rgba.data() + std::size_t(ty.i0) * std::size_t(level.width) * 4;
   const std::uint8_t* r1 = level.rgba.data() + std::size_t(ty.i1) * std::size_t(level.width) * 4;
   return {{r0 + 4 * tx.i0, r0 + 4 * tx.i1, r1 + 4 * tx.i0, r1 + 4 * tx.i1},
@@ -106,7 +109,7 @@ inline Footprint footprintOf(const image::Image& level, const Tap& tx, const Tap
            tx.w1 * ty.w1 * w}};
 }
 // Channel k of the trilinear sample (one or two levels' footprints), in 0..255 units.
-inline float channel(const Footprint* f, int levels, int k) {
+inline float channel(const Bilinear* f, int levels, int k) {
   float v = 0;
   for (int l = 0; l < levels; ++l)
     for (int t = 0; t < 4; ++t) v += f[l].weight[t] * float(f[l].texel[t][k]);
@@ -123,6 +126,123 @@ inline unsigned toUnorm8(float v) {
 inline std::uint8_t saturatingAdd(std::uint8_t v, unsigned add) {
   const unsigned s = v + add;
   return std::uint8_t(s > 255 ? 255 : s);
+}
+
+// A window coordinate snapped to llvmpipe's vertex grid (8 sub-pixel bits).
+constexpr float kSubPixel = 256;
+inline float snap(float v) {
+  return std::floor(v * kSubPixel + 0.5f) / kSubPixel;
+}
+
+// One pixel of a sprite's footprint: its samples covered (0: nothing to add) and the texture
+// sample at its centre, channels in 0..255 units.
+struct Texel {
+  float t[4];
+  std::uint8_t covered;
+};
+
+// The pixels [x, x + w) x [y, y + h) a sprite covers, rows bottom-up.
+struct Footprint {
+  int x = 0, y = 0, w = 0, h = 0;
+  std::vector<Texel> texels;
+};
+
+// The per-column taps and sample masks computeFootprint reuses from sprite to sprite.
+struct Scratch {
+  std::vector<Tap> cols[2];
+  std::vector<unsigned> colMasks;
+};
+
+// The footprint of the quad with left edge x0, top edge y1 and side `side` (window
+// coordinates), over the pixels [cx0, cx1] x [cy0, cy1] only. A texture whose colour is the
+// same at every texel (constantRgb, else null) is sampled for alpha only: the filtered colour
+// is that colour (a quarter of the fetches).
+void computeFootprint(const MipChain& texture, const float* constantRgb, const Samples& samples,
+                      float x0, float y1, float side, int cx0, int cx1, int cy0, int cy1,
+                      Scratch& scratch, Footprint& out) {
+  int px0, px1, py0, py1;
+  coveredRange(samples, x0, x0 + side, cx0, cx1, px0, px1);
+  coveredRange(samples, y1 - side, y1, cy0, cy1, py0, py1);
+  out.x = px0;
+  out.y = py0;
+  out.w = std::max(0, px1 - px0 + 1);
+  out.h = std::max(0, py1 - py0 + 1);
+  out.texels.assign(std::size_t(out.w) * std::size_t(out.h), Texel{});
+  if (out.texels.empty()) return;
+  const LevelPair lv = levelsFor(texture, side);
+  const int levelsUsed = lv.w1 > 0 ? 2 : 1;
+  const image::Image* level[2] = {&texture.levels[std::size_t(lv.l0)],
+                                  &texture.levels[std::size_t(lv.l1)]};
+  const float weight[2] = {1 - lv.w1, lv.w1};
+  for (int l = 0; l < levelsUsed; ++l) {
+    scratch.cols[l].clear();
+    for (int px = px0; px <= px1; ++px)
+      scratch.cols[l].push_back(tapAt((float(px) + 0.5f - x0) / side, level[l]->width));
+  }
+  scratch.colMasks.clear();
+  for (int px = px0; px <= px1; ++px)
+    scratch.colMasks.push_back(sampleMask(samples, samples.x, px, x0, x0 + side));
+  Texel* texel = out.texels.data();
+  for (int py = py0; py <= py1; ++py) {
+    const float t = (y1 - (float(py) + 0.5f)) / side;  // t = 0 at the quad's top
+    Tap rows[2];
+    for (int l = 0; l < levelsUsed; ++l) rows[l] = tapAt(t, level[l]->height);
+    const unsigned rowMask = sampleMask(samples, samples.y, py, y1 - side, y1);
+    for (int px = px0; px <= px1; ++px, ++texel) {
+      const int covered = kBits[(rowMask & scratch.colMasks[std::size_t(px - px0)]) & 15u];
+      if (covered == 0) continue;
+      Bilinear f[2];
+      for (int l = 0; l < levelsUsed; ++l)
+        f[l] = bilinearOf(*level[l], scratch.cols[l][std::size_t(px - px0)], rows[l], weight[l]);
+      if (constantRgb) {
+        for (int k = 0; k < 3; ++k) texel->t[k] = constantRgb[k];
+        texel->t[3] = channel(f, levelsUsed, 3);
+      } else {
+        for (int k = 0; k < 4; ++k) texel->t[k] = channel(f, levelsUsed, k);
+      }
+      // No alpha, nothing added (whatever the colour): skipped like an uncovered pixel.
+      texel->covered = texel->t[3] > 0 ? std::uint8_t(covered) : 0;
+    }
+  }
+}
+
+// Adds one texel's blend bytes to a pixel: the fragment (colour x texel, alpha x texel
+// alpha) as unorm8, then src x alpha, then the pixel's share of its n = 1 << shift samples,
+// round(covered x add / n), saturated. Without branches: an uncovered texel or a zero alpha
+// adds 0 (mul255(x, 0) = 0, and (0 + n / 2) >> shift = 0), and all n covered adds `add`.
+inline void addTexel(std::uint8_t* out, const Texel& texel, const float* col, unsigned shift) {
+  const unsigned alpha = toUnorm8(col[3] * texel.t[3]);
+  const unsigned covered = texel.covered, half = (1u << shift) >> 1;
+  for (int k = 0; k < 3; ++k) {
+    const unsigned add = mul255(toUnorm8(col[k] * texel.t[k]), alpha);
+    out[k] = saturatingAdd(out[k], (covered * add + half) >> shift);
+  }
+}
+
+// Adds footprint f, moved by (dx, dy) pixels, to target over the pixels [cx0, cx1] x
+// [cy0, cy1] only.
+void addFootprint(const Footprint& f, int dx, int dy, int cx0, int cx1, int cy0, int cy1,
+                  const float* col, unsigned shift, image::Image& target) {
+  const int x0 = std::max(cx0, f.x + dx), x1 = std::min(cx1, f.x + dx + f.w - 1);
+  const int y0 = std::max(cy0, f.y + dy), y1 = std::min(cy1, f.y + dy + f.h - 1);
+  for (int y = y0; y <= y1; ++y) {
+    const Texel* texel =
+        f.texels.data() + std::size_t(y - f.y - dy) * std::size_t(f.w) + std::size_t(x0 - f.x - dx);
+    std::uint8_t* out = target.pixel(x0, y);
+    for (int x = x0; x <= x1; ++x, ++texel, out += 4) addTexel(out, *texel, col, shift);
+  }
+}
+
+// The colour of every texel of every level, in 0..255 units, if it is one colour; else false.
+bool constantColour(const MipChain& texture, float rgb[3]) {
+  const std::uint8_t* first = texture.levels.front().rgba.data();
+  for (const image::Image& level : texture.levels)
+    for (std::size_t i = 0; i < level.rgba.size(); i += 4)
+      if (level.rgba[i] != first[0] || level.rgba[i + 1] != first[1] ||
+          level.rgba[i + 2] != first[2])
+        return false;
+  for (int k = 0; k < 3; ++k) rgb[k] = float(first[k]);
+  return true;
 }
 
 }  // namespace
@@ -192,8 +312,10 @@ SpriteSplatter::Result SpriteSplatter::splat(std::span<const Vec3f> centres,
   const float unitPixels = frame.projectionYY * 0.5f * float(height);
   const Eigen::Matrix4f& vp = frame.viewProjection;
   const Samples& samples = samplesOf(frame.samples);
+  float rgb[3];
+  const float* constantRgb = constantColour(texture, rgb) ? rgb : nullptr;
 
-  // 1. Project each sprite and count it in every band its rows cross.
+  // 1. Project each sprite, its corners snapped, and count it in every band its rows cross.
   parallel(chunks, [&](int c) {
     const std::size_t begin = std::size_t(c) * kChunk, end = std::min(n, begin + kChunk);
     std::uint32_t* counts = bandCounts_.data() + std::size_t(c) * std::size_t(bands);
@@ -201,20 +323,23 @@ SpriteSplatter::Result SpriteSplatter::splat(std::span<const Vec3f> centres,
       const Eigen::Vector4f clip =
           vp * Eigen::Vector4f(centres[i].x(), centres[i].y(), centres[i].z(), 1);
       if (!(clip.w() > 0) || clip.z() < -clip.w() || clip.z() > clip.w()) continue;
-      const float side = size * unitPixels / clip.w();
-      if (side > maxPixels) {
+      const float exactSide = size * unitPixels / clip.w();
+      if (exactSide > maxPixels) {
         taken_[i] = 2;
         continue;
       }
       const float cx = (clip.x() / clip.w() + 1) * 0.5f * float(width);
       const float cy = (clip.y() / clip.w() + 1) * 0.5f * float(height);
-      const float x0 = cx - 0.5f * side, y1 = cy + 0.5f * side;
+      const float half = 0.5f * exactSide;
+      const float x0 = snap(cx - half), y1 = snap(cy + half);
+      const float side = snap(cx + half) - x0;  // the same in y (a square, as GL's quad)
+      if (!(side > 0)) continue;                // under a grid step: no sample is covered
       int px0, px1, py0, py1;
-      coveredRange(samples, x0, x0 + side, width, px0, px1);
-      coveredRange(samples, y1 - side, y1, height, py0, py1);
+      coveredRange(samples, x0, x0 + side, 0, width - 1, px0, px1);
+      coveredRange(samples, y1 - side, y1, 0, height - 1, py0, py1);
       if (px0 > px1 || py0 > py1) continue;
       taken_[i] = 1;
-      projected_[i] = {x0, y1, side, std::uint32_t(i)};
+      projected_[i] = {x0, y1, side};
       for (int b = py0 / kBandRows; b <= py1 / kBandRows; ++b) ++counts[b];
       firstRow[std::size_t(c)] = std::min(firstRow[std::size_t(c)], py0);
       lastRow[std::size_t(c)] = std::max(lastRow[std::size_t(c)], py1);
@@ -241,62 +366,24 @@ SpriteSplatter::Result SpriteSplatter::splat(std::span<const Vec3f> centres,
       if (taken_[i] != 1) continue;
       const Projected& p = projected_[i];
       int py0, py1;
-      coveredRange(samples, p.y1 - p.side, p.y1, height, py0, py1);
-      for (int b = py0 / kBandRows; b <= py1 / kBandRows; ++b) binned_[cursor[b]++] = p.index;
+      coveredRange(samples, p.y1 - p.side, p.y1, 0, height - 1, py0, py1);
+      const Color& col = colours[colours.size() == 1 ? 0 : i];
+      const Binned entry{p, {col[0], col[1], col[2], col[3]}};
+      for (int b = py0 / kBandRows; b <= py1 / kBandRows; ++b) binned_[cursor[b]++] = entry;
     }
   });
 
-  // 3. Each band adds its sprites' pixels in its rows.
-  const bool oneColour = colours.size() == 1;
+  // 3. Each band adds its sprites' footprints in its rows.
+  const unsigned shift = samples.n == 4 ? 2 : 0;  // the sample counts are 1 and 4
   parallel(bands, [&](int b) {
     const int rowLo = b * kBandRows, rowHi = std::min(height, rowLo + kBandRows) - 1;
-    std::vector<Tap> cols[2];
-    std::vector<unsigned> colMasks;
+    Scratch scratch;
+    Footprint footprint;
     for (std::uint32_t e = bandBegin[std::size_t(b)]; e < bandBegin[std::size_t(b) + 1]; ++e) {
-      const Projected& p = projected_[binned_[e]];
-      const Color& col = colours[oneColour ? 0 : p.index];
-      int px0, px1, py0, py1;
-      coveredRange(samples, p.x0, p.x0 + p.side, width, px0, px1);
-      coveredRange(samples, p.y1 - p.side, p.y1, height, py0, py1);
-      py0 = std::max(py0, rowLo);
-      py1 = std::min(py1, rowHi);
-      const LevelPair lv = levelsFor(texture, p.side);
-      const int levelsUsed = lv.w1 > 0 ? 2 : 1;
-      const image::Image* level[2] = {&texture.levels[std::size_t(lv.l0)],
-                                      &texture.levels[std::size_t(lv.l1)]};
-      const float weight[2] = {1 - lv.w1, lv.w1};
-      for (int l = 0; l < levelsUsed; ++l) {
-        cols[l].clear();
-        for (int px = px0; px <= px1; ++px)
-          cols[l].push_back(tapAt((float(px) + 0.5f - p.x0) / p.side, level[l]->width));
-      }
-      colMasks.clear();
-      for (int px = px0; px <= px1; ++px)
-        colMasks.push_back(sampleMask(samples, samples.x, px, p.x0, p.x0 + p.side));
-      for (int py = py0; py <= py1; ++py) {
-        const float t = (p.y1 - (float(py) + 0.5f)) / p.side;  // t = 0 at the quad's top
-        Tap rows[2];
-        for (int l = 0; l < levelsUsed; ++l) rows[l] = tapAt(t, level[l]->height);
-        const unsigned rowMask = sampleMask(samples, samples.y, py, p.y1 - p.side, p.y1);
-        std::uint8_t* out = target.pixel(px0, py);
-        for (int px = px0; px <= px1; ++px, out += 4) {
-          const int covered = kBits[(rowMask & colMasks[std::size_t(px - px0)]) & 15u];
-          if (covered == 0) continue;
-          Footprint f[2];
-          for (int l = 0; l < levelsUsed; ++l)
-            f[l] = footprintOf(*level[l], cols[l][std::size_t(px - px0)], rows[l], weight[l]);
-          // The fragment (colour x texel, alpha x texel alpha) as unorm8, then src x alpha.
-          const unsigned alpha = toUnorm8(col[3] * channel(f, levelsUsed, 3));
-          if (alpha == 0) continue;
-          for (int k = 0; k < 3; ++k) {
-            const unsigned add = mul255(toUnorm8(col[k] * channel(f, levelsUsed, k)), alpha);
-            out[k] = saturatingAdd(
-                out[k], covered == samples.n ? add
-                                             : (unsigned(covered) * add + unsigned(samples.n / 2)) /
-                                                   unsigned(samples.n));
-          }
-        }
-      }
+      const Projected& p = binned_[e].at;
+      computeFootprint(texture, constantRgb, samples, p.x0, p.y1, p.side, 0, width - 1, rowLo,
+                       rowHi, scratch, footprint);
+      addFootprint(footprint, 0, 0, 0, width - 1, rowLo, rowHi, binned_[e].colour, shift, target);
     }
   });
 

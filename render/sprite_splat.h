@@ -1,11 +1,12 @@
 // Small additive sprites splatted on the CPU: past a few hundred thousand sprites, llvmpipe's
 // per-vertex work (not its fill rate) makes a million GL quads cost over a second a frame,
 // while a sprite of a few pixels is a handful of pixel additions. The splatter projects each
-// sprite as Renderer::drawSprites's camera-facing quad would, samples its texture as GL does
-// (trilinear, from GL's own mip levels), and adds round(255 colour * texel * alpha) to every
-// pixel whose centre the quad covers, saturating at 255: the unorm8 additive blend of
-// (SRC_ALPHA, ONE). Sums of non-negative integers saturated at 255 do not depend on their
-// order, so the result is the same bytes for any thread count and any partition.
+// sprite as Renderer::drawSprites's camera-facing quad would (its corners snapped to 1/256 of
+// a pixel, as llvmpipe snaps vertices), samples its texture as GL does (trilinear, from GL's
+// own mip levels; only alpha when the texture's colour is the same everywhere), and adds round(255
+// colour * texel * alpha) to every pixel whose centre the quad covers, saturating at 255: the
+// unorm8 additive blend of (SRC_ALPHA, ONE). Sums of non-negative integers saturated at 255 do not
+// depend on their order, so the result is the same bytes for any thread count and any partition.
 #pragma once
 
 #include <Eigen/Core>
@@ -80,7 +81,11 @@ class SpriteSplatter {
  private:
   struct Projected {
     float x0, y1, side;  // window coordinates of the quad's left and top edges, its side
-    std::uint32_t index;
+  };
+  // A sprite in a band's list, with its colour: the bands read their lists in order.
+  struct Binned {
+    Projected at;
+    float colour[4];
   };
   template <class Task>
   void parallel(int count, const Task& task);
@@ -88,7 +93,8 @@ class SpriteSplatter {
   int threads_;
   std::vector<Projected> projected_;
   std::vector<std::uint8_t> taken_;  // per sprite: 0 dropped, 1 splatted, 2 left for GL
-  std::vector<std::uint32_t> bandCounts_, bandStarts_, binned_;
+  std::vector<std::uint32_t> bandCounts_, bandStarts_;
+  std::vector<Binned> binned_;
 };
 
 }  // namespace opensim::render
