@@ -1,4 +1,6 @@
 // The opensim program: list the demos, render them, compare images.
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -317,6 +319,12 @@ static void printError(const std::string& message) {
 }
 
 int main(int argc, char** argv) {
+  // A video's every GOP is a fresh x264 encoder (render/mp4_writer.h): its frame buffers, tens
+  // of megabytes, are freed and allocated again each second. Past glibc's default thresholds
+  // they go back to the kernel and return as new pages, faulted in and zeroed (measured: a
+  // tenth of a render's CPU); kept in the heap they are reused. The upper limit glibc allows.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"OpenSIM " OPENSIM_VERSION
                ": particle-system demos from the thesis, rendered off-screen"};
   app.set_version_flag("--version", versionText);
