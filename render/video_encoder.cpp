@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include "render/ffmpeg_util.h"
@@ -139,11 +140,33 @@ void VideoEncoder::openCodec() {
 }
 
 void VideoEncoder::restartCodec() {
-  int rc = avcodec_send_frame(codec_, nullptr);
-  if (rc < 0) fail("cannot flush the encoder", rc);
-  drainPackets();
+  settleRetiring(false);  // the GOP before the one ending: flushed long ago, written now
   const int width = codec_->width, height = codec_->height;
-  avcodec_free_context(&codec_);
+  retiring_ = std::make_unique<Retiring>();
+  Retiring* r = retiring_.get();
+  r->codec = std::exchange(codec_, nullptr);
+  r->gopStart = gopStart_;
+  r->thread = std::thread([this, r] {
+    try {
+      int rc = avcodec_send_frame(r->codec, nullptr);
+      if (rc < 0) fail("cannot flush the encoder", rc);
+      for (;;) {
+        AVPacket* packet = av_packet_alloc();
+        if (!packet) fail("cannot hold a packet", AVERROR(ENOMEM));
+        rc = avcodec_receive_packet(r->codec, packet);
+        if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) {
+          av_packet_free(&packet);
+          break;
+        }
+        r->packets.push_back(packet);
+        if (rc < 0) fail("the encoder failed", rc);
+      }
+    } catch (...) {
+      r->error = std::current_exception();
+    }
+    avcodec_free_context(&r->codec);  // x264's threads joined here, not on the caller's
+    r->done = true;
+  });
   codec_ = avcodec_alloc_context3(codecType_);
   codec_->width = width;
   codec_->height = height;
@@ -158,8 +181,45 @@ void VideoEncoder::restartCodec() {
   gopStart_ = nextPts_;
 }
 
+namespace {
+
+// Writes `packets` with `write` until one throws, then frees them all; rethrows the first error.
+template <class Write>
+void writeAll(std::vector<AVPacket*>& packets, std::exception_ptr error, Write write) {
+  try {
+    if (!error)
+      for (AVPacket* p : packets) write(p);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  for (AVPacket*& p : packets) av_packet_free(&p);
+  packets.clear();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace
+
+void VideoEncoder::settleRetiring(bool onlyIfDone) {
+  if (!retiring_ || (onlyIfDone && !retiring_->done)) return;
+  retiring_->thread.join();
+  const std::unique_ptr<Retiring> r = std::move(retiring_);
+  writeAll(r->packets, r->error, [&](AVPacket* p) { writePacket(p, r->gopStart); });
+  writeAll(held_, nullptr, [&](AVPacket* p) { writePacket(p, gopStart_); });
+}
+
+void VideoEncoder::dropRetiring() {
+  if (retiring_) {
+    retiring_->thread.join();
+    for (AVPacket*& p : retiring_->packets) av_packet_free(&p);
+    retiring_.reset();
+  }
+  for (AVPacket*& p : held_) av_packet_free(&p);
+  held_.clear();
+}
+
 void VideoEncoder::encode(const image::Image& rgba) {
   if (nextPts_ > gopStart_ && (nextPts_ - gopStart_) % gopFrames_ == 0) restartCodec();
+  settleRetiring(true);
   int rc = av_frame_make_writable(yuv_);  // the encoder may still hold the previous one
   if (rc < 0) fail("cannot reuse the video frame", rc);
   const std::uint8_t* src[1] = {rgba.rgba.data()};
@@ -177,17 +237,29 @@ void VideoEncoder::drainPackets() {
     int rc = avcodec_receive_packet(codec_, packet_);
     if (rc == AVERROR(EAGAIN) || rc == AVERROR_EOF) return;
     if (rc < 0) fail("the encoder failed", rc);
-    if (packet_->duration == 0) packet_->duration = 1;  // constant frame rate
-    if (packet_->pts != AV_NOPTS_VALUE) packet_->pts += gopStart_;
-    if (packet_->dts != AV_NOPTS_VALUE) packet_->dts += gopStart_;
-    av_packet_rescale_ts(packet_, codec_->time_base, stream_->time_base);
-    packet_->stream_index = stream_->index;
-    rc = av_interleaved_write_frame(format_, packet_);  // takes the packet's reference
-    if (rc < 0) fail("cannot write to the file (disk full?)", rc);
+    if (!retiring_) {
+      writePacket(packet_, gopStart_);
+      continue;
+    }
+    AVPacket* held = av_packet_alloc();  // after the previous GOP's packets
+    if (!held) fail("cannot hold a packet", AVERROR(ENOMEM));
+    av_packet_move_ref(held, packet_);
+    held_.push_back(held);
   }
 }
 
+void VideoEncoder::writePacket(AVPacket* packet, long long gopStart) {
+  if (packet->duration == 0) packet->duration = 1;  // constant frame rate
+  if (packet->pts != AV_NOPTS_VALUE) packet->pts += gopStart;
+  if (packet->dts != AV_NOPTS_VALUE) packet->dts += gopStart;
+  av_packet_rescale_ts(packet, AVRational{1, options_.fps}, stream_->time_base);
+  packet->stream_index = stream_->index;
+  const int rc = av_interleaved_write_frame(format_, packet);  // takes the packet's reference
+  if (rc < 0) fail("cannot write to the file (disk full?)", rc);
+}
+
 void VideoEncoder::finish() {
+  settleRetiring(false);
   int rc = avcodec_send_frame(codec_, nullptr);
   if (rc < 0) fail("cannot flush the encoder", rc);
   drainPackets();
@@ -201,6 +273,7 @@ void VideoEncoder::finish() {
 }
 
 void VideoEncoder::close() {
+  dropRetiring();
   if (format_ && fileOpen_) avio_closep(&format_->pb);
   fileOpen_ = false;
   headerWritten_ = false;
