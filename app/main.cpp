@@ -1,6 +1,4 @@
 // The opensim program: list the demos, render them, compare images.
-#include <malloc.h>
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -28,6 +26,7 @@
 #include "opensim/version.h"
 #include "render/context.h"
 #include "render/interrupt.h"
+#include "render/mp4_writer.h"
 #include "scene/scene.h"
 
 namespace od = opensim::demos;
@@ -319,12 +318,7 @@ static void printError(const std::string& message) {
 }
 
 int main(int argc, char** argv) {
-  // A video's every GOP is a fresh x264 encoder (render/mp4_writer.h): its frame buffers, tens
-  // of megabytes, are freed and allocated again each second. Past glibc's default thresholds
-  // they go back to the kernel and return as new pages, faulted in and zeroed (measured: a
-  // tenth of a render's CPU); kept in the heap they are reused. The upper limit glibc allows.
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  opensim::render::keepFreedMemoryForEncoders();  // render/mp4_writer.h
   CLI::App app{"OpenSIM " OPENSIM_VERSION
                ": particle-system demos from the thesis, rendered off-screen"};
   app.set_version_flag("--version", versionText);

@@ -1,5 +1,7 @@
 #include "render/mp4_writer.h"
 
+#include <malloc.h>
+
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -14,6 +16,11 @@
 #include "render/ffmpeg_util.h"
 
 namespace opensim::render {
+
+void keepFreedMemoryForEncoders() {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
 
 struct Mp4Writer::Impl {
   std::filesystem::path finalPath;

@@ -34,6 +34,13 @@ inline double frameTime(int frameIndex, int fps) {
   return static_cast<double>(frameIndex) / fps;
 }
 
+// For a program that writes videos, called once at its start: freed memory stays in the
+// heap (glibc's mmap and trim thresholds raised to the most it allows). Every GOP is a fresh
+// x264 encoder whose frame buffers, tens of megabytes, are freed and allocated again each
+// second; at glibc's defaults they went back to the kernel and came back as new pages,
+// faulted in and zeroed (measured: a tenth of a render's CPU).
+void keepFreedMemoryForEncoders();
+
 class Mp4Writer {
  public:
   // Opens a unique temporary beside finalPath (base::OutputFile: O_EXCL, no-follow, so two

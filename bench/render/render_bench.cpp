@@ -276,6 +276,7 @@ void printSummary(const std::map<std::string, Timing>& best) {
 
 int main(int argc, char** argv) {
   using namespace opensim::render::bench;
+  opensim::render::keepFreedMemoryForEncoders();  // as the opensim program does
   benchmark::Initialize(&argc, argv);
   Setup s;
   setup = &s;
