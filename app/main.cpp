@@ -26,6 +26,7 @@
 #include "opensim/version.h"
 #include "render/context.h"
 #include "render/interrupt.h"
+#include "render/mp4_writer.h"
 #include "scene/scene.h"
 
 namespace od = opensim::demos;
@@ -335,6 +336,7 @@ static void printError(const std::string& message) {
 }
 
 int main(int argc, char** argv) {
+  opensim::render::keepFreedMemoryForEncoders();  // render/mp4_writer.h
   CLI::App app{"OpenSIM " OPENSIM_VERSION
                ": particle-system demos from the thesis, rendered off-screen"};
   app.set_version_flag("--version", versionText);
