@@ -41,6 +41,12 @@ bool isSpace(char32_t c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r';
 }
 
+// What ends a bare value for toml++ (its is_value_terminator, ASCII part): whitespace, '\v',
+// '\f', and ] } , #.
+bool endsBareValue(char32_t c) {
+  return (c >= '\t' && c <= '\r') || c == ' ' || c == ']' || c == '}' || c == ',' || c == '#';
+}
+
 enum class In { Code, Comment, Basic, Literal, MultiBasic, MultiLiteral };
 enum class Bracket { Array, InlineTable };
 
@@ -51,6 +57,10 @@ std::optional<TextProblem> findTomlTextProblem(std::string_view text) {
   size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;  // a byte-order mark toml++ skips
   std::vector<Bracket> open;                               // brackets opened in values
   bool key = true;  // reading a key or table header (not a value)
+  // Inside a bare value (a number, date, boolean, ...): toml++ scans it to the next value
+  // terminator before it knows the type, testing each character for whitespace, so a quote in
+  // it does not start a string ("1\"\xC3\xA9\"" reaches the unreachable point).
+  bool bare = false;
   In in = In::Code;
   bool escaped = false, skipping = false;  // after '\' in a string; after a line-ending '\'
   const auto problem = [&](const std::string& message) {
@@ -70,10 +80,21 @@ std::optional<TextProblem> findTomlTextProblem(std::string_view text) {
     const std::string name = ascii ? "" : codePointName(c);
     switch (in) {
       case In::Code:
+        if (!ascii && bare)
+          return problem(name +
+                         " in a bare value (a quote there does not start a string): TOML "
+                         "allows non-ASCII characters only in strings and comments");
         if (!ascii)
           return problem(name +
                          " outside a string or comment: TOML allows non-ASCII characters "
                          "only in strings and comments");
+        if (bare) {
+          if (!endsBareValue(c)) break;
+          // toml++ scans on past one space before a digit (a date-time with a space for 'T',
+          // "1979-05-27 07:32:00"): any bare value followed so stays one.
+          bare = c == ' ' && i + 1 < text.size() && text[i + 1] >= '0' && text[i + 1] <= '9';
+          if (bare) break;
+        }
         if (c == '#') {
           in = In::Comment;
         } else if (c == '"') {
@@ -98,6 +119,8 @@ std::optional<TextProblem> findTomlTextProblem(std::string_view text) {
           key = true;
         } else if (c == '\n' && open.empty()) {
           key = true;
+        } else if (!key && !endsBareValue(c)) {
+          bare = true;
         }
         break;
       case In::Comment:
