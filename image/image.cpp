@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <system_error>
 
 #include "base/output_file.h"
+#include "image/jpeg_check.h"
 
 #define STB_IMAGE_IMPLEMENTATION
 // The formats loadImage documents (and compare_folders.cpp lists), and no others.
@@ -122,10 +124,9 @@ void checkPngHoldsItsPixels(const PngLayout& png, int w, int h, const std::strin
 // far too short (a 121-byte TGA declaring 8192 x 8192 took 3.8 s under ASan). None of them
 // stores more than 512 pixels a byte (the densest: a progressive grey JPEG, one bit for the
 // DC of each 8 x 8 block; TGA's RLE 64, BMP 8), so a file is refused that would need more.
-void checkFileHoldsItsPixels(size_t fileBytes, int w, int h, const std::string& name) {
+void checkFileHoldsItsPixels(size_t fileBytes, long long w, long long h, const std::string& name) {
   constexpr long long kMostPixelsPerByte = 1024;  // twice the densest, for headers' sake
-  if (static_cast<long long>(w) * h <= kMostPixelsPerByte * static_cast<long long>(fileBytes))
-    return;
+  if (w * h <= kMostPixelsPerByte * static_cast<long long>(fileBytes)) return;
   throw ImageError(name + ": corrupt image: " + std::to_string(fileBytes) + " bytes cannot hold " +
                    std::to_string(w) + "x" + std::to_string(h) +
                    " pixels (JPEG, BMP and TGA store at most 512 pixels a byte)");
@@ -156,13 +157,24 @@ std::string readImageFile(const std::filesystem::path& path) {
 Image loadImage(const std::filesystem::path& path) {
   std::string bytes = readImageFile(path);
   const PngLayout png = checkPngChunks(bytes, path.string());
+  if (!png.isPng) {  // before stbi_info reads a JPEG's Huffman tables
+    checkJpegSegments(bytes, path.string(), [&](int w, int h) {
+      checkImageSize(w, h, path.string());
+      checkFileHoldsItsPixels(bytes.size(), w, h, path.string());
+    });
+  }
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int size = static_cast<int>(bytes.size());  // kMaxImageFileBytes fits an int
   int w = 0, h = 0, channels = 0;
   if (!stbi_info_from_memory(data, size, &w, &h, &channels)) {
     throw ImageError(path.string() + ": not a readable image (" + stbi_failure_reason() + ")");
   }
-  checkImageSize(w, h, path.string());
+  // stb_image reports a top-down BMP's height as negative, and its loader reads that many rows:
+  // the limits apply to the magnitude (fuzz/corpus/png_reader/stb_slow_bmp_negative_height: a
+  // 60-byte BMP of 514 x -262140 pixels passed them as a negative count, then took stb_image
+  // over 25 s).
+  const long long width = std::llabs(w), height = std::llabs(h);
+  checkImageSize(width, height, path.string());
   if (stbi_is_16_bit_from_memory(data, size)) {
     throw ImageError(path.string() +
                      ": 16 bits per channel; only 8-bit images are read "
@@ -171,7 +183,7 @@ Image loadImage(const std::filesystem::path& path) {
   if (png.isPng) {
     checkPngHoldsItsPixels(png, w, h, path.string());
   } else {
-    checkFileHoldsItsPixels(bytes.size(), w, h, path.string());
+    checkFileHoldsItsPixels(bytes.size(), width, height, path.string());
   }
   stbi_uc* pixels = stbi_load_from_memory(data, size, &w, &h, &channels, 4);
   if (!pixels) {

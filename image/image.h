@@ -41,7 +41,8 @@ inline constexpr long long kMaxImagePixels = 8192LL * 8192;
 inline constexpr long long kMaxImageFileBytes = 2 * kMaxImagePixels * 4;
 
 // Reads PNG, JPEG, BMP and TGA as RGBA8. Throws ImageError naming the file for a missing or
-// corrupt file (for a PNG: any chunk that declares more bytes than the file holds), one over
+// corrupt file (for a PNG: any chunk that declares more bytes than the file holds; for a JPEG:
+// the segments image/jpeg_check.h refuses), one over
 // the limits above, or 16 bits a channel (everything here is 8-bit, and comparing at 8 bits
 // would call different files "same").
 Image loadImage(const std::filesystem::path& path);

@@ -22,6 +22,7 @@ add_executable(opensim_image_tests
   fastmath_test.cpp
   flip_test.cpp
   idiff_agreement_test.cpp
+  jpeg_file_test.cpp
   png_file_test.cpp
   ssim_test.cpp
 )
@@ -29,6 +30,7 @@ target_link_libraries(opensim_image_tests PRIVATE opensim_compare_command GTest:
                       opensim_warnings)
 target_compile_definitions(opensim_image_tests PRIVATE
   OPENSIM_IDIFF="${OPENSIM_IDIFF}"
-  OPENSIM_COMPARE_TOOL="$<TARGET_FILE:opensim_compare>")
+  OPENSIM_COMPARE_TOOL="$<TARGET_FILE:opensim_compare>"
+  OPENSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(opensim_image_tests opensim_compare)
 gtest_discover_tests(opensim_image_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS sanitized)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -47,6 +48,23 @@ std::string errorOf(const std::filesystem::path& file) {
     return e.what();
   }
   return "(no error)";
+}
+
+void appendLittle32(std::string& s, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) s += static_cast<char>((v >> (8 * i)) & 255);
+}
+
+// A 32-bit BMP (BI_RGB: B, G, R, A a pixel); a negative height stores the rows top-down.
+std::string bmp32(int width, int height, const std::string& pixels) {
+  std::string s = "BM";
+  for (const std::uint32_t v :
+       {std::uint32_t(54 + pixels.size()), 0u, 54u, 40u, static_cast<std::uint32_t>(width),
+        static_cast<std::uint32_t>(height)})
+    appendLittle32(s, v);
+  s += std::string("\x01\x00\x20\x00", 4);  // 1 plane, 32 bits
+  for (const std::uint32_t v : {0u, std::uint32_t(pixels.size()), 0u, 0u, 0u, 0u})
+    appendLittle32(s, v);
+  return s + pixels;
 }
 
 // fuzz/corpus/png_reader/stb_2gib_from_idat_length: a 62-byte file that made stb_image
@@ -104,6 +122,27 @@ TEST(LoadImage, RefusesAShortFileDeclaringManyPixels) {
                    "and TGA store at most 512 pixels a byte)"),
             std::string::npos)
       << e;
+}
+
+// fuzz/corpus/png_reader/stb_slow_bmp_negative_height: stb_image reports a top-down BMP's
+// height as negative, which passed the limits; its loader then read 262140 rows (over 25 s).
+TEST(LoadImage, RefusesATopDownBmpOverTheLimitByItsMagnitude) {
+  TempDir dir;
+  const std::string e = errorOf(write(dir, "tall.bmp", bmp32(514, -262140, std::string(6, '\0'))));
+  EXPECT_NE(e.find("tall.bmp: 514x262140 pixels is over the limit"), std::string::npos) << e;
+}
+
+TEST(LoadImage, ReadsATopDownBmpTopRowFirst) {
+  TempDir dir;
+  std::string pixels;
+  for (int i = 0; i < 16; ++i) pixels += static_cast<char>(i);
+  const Image down = loadImage(write(dir, "down.bmp", bmp32(2, -2, pixels)));
+  const Image up = loadImage(write(dir, "up.bmp", bmp32(2, 2, pixels)));
+  ASSERT_EQ(down.width, 2);
+  ASSERT_EQ(down.height, 2);
+  const std::uint8_t first[] = {2, 1, 0, 3};  // the file's first pixel, B G R A
+  EXPECT_TRUE(std::equal(first, first + 4, down.pixel(0, 0)));
+  EXPECT_TRUE(std::equal(first, first + 4, up.pixel(0, 1)));
 }
 
 TEST(LoadImage, RefusesAFileOverTheByteLimitBeforeReadingIt) {
