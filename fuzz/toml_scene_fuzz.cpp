@@ -42,8 +42,10 @@ void readEverything(const toml::node& node, std::uint32_t lines) {
   } else if (const toml::array* a = node.as_array()) {
     for (const toml::node& element : *a) readEverything(element, lines);
   } else {
+    // As scene/reader.cpp reads values: numbers as double, never value<std::int64_t>(), which in
+    // toml++ 3.3 casts a float to int64_t before checking its range (UB for 3.3e57:
+    // corpus/toml_scene/tomlpp_value_int64_from_huge_float).
     (void)node.value<double>();
-    (void)node.value<std::int64_t>();
     (void)node.value<std::string_view>();
     (void)node.value<bool>();
   }
