@@ -18,8 +18,11 @@ target_link_libraries(fuzz_png_reader PRIVATE opensim::image)
 opensim_add_fuzzer(fuzz_compare compare_fuzz.cpp ${PROJECT_SOURCE_DIR}/app/compare_command.cpp)
 target_link_libraries(fuzz_compare PRIVATE opensim::image CLI11::CLI11)
 
-opensim_add_fuzzer(fuzz_mesh mesh_fuzz.cpp)
-target_link_libraries(fuzz_mesh PRIVATE opensim::io opensim::sim)
+# The mesh loader, one target a file type (mesh_fuzz.h): ASE runs ~1000 times faster than OBJ.
+foreach(type ase obj)
+  opensim_add_fuzzer(fuzz_mesh_${type} mesh_${type}_fuzz.cpp)
+  target_link_libraries(fuzz_mesh_${type} PRIVATE opensim::io opensim::sim)
+endforeach()
 
 # toml++ header-only, so its parser is instrumented (same version as the shared library).
 opensim_add_fuzzer(fuzz_toml_scene toml_scene_fuzz.cpp ${PROJECT_SOURCE_DIR}/scene/toml_text.cpp)

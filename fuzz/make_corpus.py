@@ -44,6 +44,26 @@ write("png_reader", "bmp2x2.bmp", struct.pack("<2sIHHIIiiHHIIiiII", b"BM", 70, 0
 write("png_reader", "tga2x1.tga", bytes([0, 0, 2]) + bytes(9) + struct.pack("<HHBB", 2, 1, 24, 0)
       + bytes([1, 2, 3, 4, 5, 6]))
 
+
+def jpegs():
+    """Baseline, progressive, subsampled, grey and CMYK JPEGs (Pillow: python3-pil, which
+    python3-matplotlib brings), 19 x 13 so the blocks and MCUs end part-way."""
+    import io
+    from PIL import Image
+    image = Image.new("RGB", (19, 13))
+    image.putdata([((x * 37 + y * 11) % 256, (x * 7) % 256, (y * 29) % 256)
+                   for y in range(13) for x in range(19)])
+    for name, mode, options in (("baseline444.jpg", "RGB", {"quality": 90, "subsampling": 0}),
+                                ("progressive420.jpg", "RGB", {"quality": 75, "progressive": True}),
+                                ("grey_progressive.jpg", "L", {"progressive": True}),
+                                ("cmyk.jpg", "CMYK", {"quality": 50})):
+        out = io.BytesIO()
+        image.convert(mode).save(out, "JPEG", **options)
+        write("png_reader", name, out.getvalue())
+
+
+jpegs()
+
 a, b = png(8, 8), png(8, 8, seed=3)
 marker = b"\n--actual--\n"
 write("compare", "identical", b"\n" + a)
@@ -56,12 +76,14 @@ write("compare", "sizes_differ", b"--warnpercent 1\n" + a + marker + png(5, 3, c
 write("compare", "report", b"--report r\n" + a + marker + b)
 
 meshes = root / "tests" / "sim" / "data"
-# First byte: bit 0 = .obj (else .ase), (byte >> 1) % 3 = vertex order File/FirstUse/RowMajorZX.
+# First byte: (byte >> 1) % 3 = vertex order File/FirstUse/RowMajorZX; bit 0 (set for OBJ) chose
+# the type when one target took both (mesh_fuzz.h).
 for selector, order in ((0, "file"), (2, "firstuse"), (4, "rowmajor")):
-    write("mesh", f"quad_ase_{order}", bytes([selector]) + (meshes / "quad.ase").read_bytes())
-    write("mesh", f"pyramid_obj_{order}", bytes([selector | 1]) + (meshes / "pyramid.obj").read_bytes())
-write("mesh", "lines_obj", b"\x01" + (meshes / "lines.obj").read_bytes())
-write("mesh", "water_grid_obj", b"\x05" + (root / "assets/meshes/water_grid.obj").read_bytes())
+    write("mesh_ase", f"quad_ase_{order}", bytes([selector]) + (meshes / "quad.ase").read_bytes())
+    write("mesh_obj", f"pyramid_obj_{order}",
+          bytes([selector | 1]) + (meshes / "pyramid.obj").read_bytes())
+write("mesh_obj", "lines_obj", b"\x01" + (meshes / "lines.obj").read_bytes())
+write("mesh_obj", "water_grid_obj", b"\x05" + (root / "assets/meshes/water_grid.obj").read_bytes())
 
 write("toml_scene", "rope.toml", """# a rope hanging from one end
 [scene]

@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (fuzz preset: clang, fuzzer+ASan+UBSan) and runs each from its
 # committed seed corpus, then prints executions and crashes per target.
 #   scripts/fuzz.sh                 # 10^6 executions per target
-#   scripts/fuzz.sh -n 100000 mesh  # N executions of the named targets only
+#   scripts/fuzz.sh -n 100000 mesh_ase  # N executions of the named targets only
 #   scripts/fuzz.sh -t 30           # 30 s per target (what .ci/run does)
 #   scripts/fuzz.sh -n 1000000 -t 3600 png_reader  # whichever comes first
 # New inputs go to build/fuzz/corpus/<target>/ (the committed corpus is only read); a crash
@@ -21,10 +21,10 @@ while getopts "n:t:" opt; do
 done
 shift $((OPTIND - 1))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(png_reader compare mesh toml_scene expression)
+[ ${#targets[@]} -gt 0 ] || targets=(png_reader compare mesh_ase mesh_obj toml_scene expression)
 
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz --parallel "$(nproc)"
+cmake --build --preset fuzz --parallel "$(nproc)" --target "${targets[@]/#/fuzz_}"  # only these
 
 # Leaks inside third-party libraries (assimp keeps importer state) are theirs, not findings:
 # the same suppression list as the sanitizer pass.

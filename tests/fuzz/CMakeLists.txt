@@ -2,11 +2,12 @@
 # each crash a fuzzer found) through the fuzz targets' own code, in every build of the suite.
 pkg_check_modules(REPLAY_MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
-# target name, fuzz source, entry points renamed so the five fit in one program
+# target name, fuzz source, entry points renamed so the six fit in one program
 set(replay_targets
   "png_reader\;png_reader_fuzz.cpp\;fuzzPngReader"
   "compare\;compare_fuzz.cpp\;fuzzCompare"
-  "mesh\;mesh_fuzz.cpp\;fuzzMesh"
+  "mesh_ase\;mesh_ase_fuzz.cpp\;fuzzMeshAse"
+  "mesh_obj\;mesh_obj_fuzz.cpp\;fuzzMeshObj"
   "toml_scene\;toml_scene_fuzz.cpp\;fuzzTomlScene"
   "expression\;expression_fuzz.cpp\;fuzzExpression")
 set(replay_sources corpus_replay_test.cpp)

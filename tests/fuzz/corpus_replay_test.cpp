@@ -16,7 +16,8 @@ extern "C" {
 int fuzzPngReader(const std::uint8_t*, std::size_t);
 int fuzzCompare(const std::uint8_t*, std::size_t);
 int fuzzCompareInit(int*, char***);
-int fuzzMesh(const std::uint8_t*, std::size_t);
+int fuzzMeshAse(const std::uint8_t*, std::size_t);
+int fuzzMeshObj(const std::uint8_t*, std::size_t);
 int fuzzTomlScene(const std::uint8_t*, std::size_t);
 int fuzzExpression(const std::uint8_t*, std::size_t);
 }
@@ -54,7 +55,8 @@ TEST_P(CorpusReplay, EveryInputIsHandled) {
 INSTANTIATE_TEST_SUITE_P(FuzzTargets, CorpusReplay,
                          testing::Values(FuzzTarget{"png_reader", fuzzPngReader, nullptr},
                                          FuzzTarget{"compare", fuzzCompare, fuzzCompareInit},
-                                         FuzzTarget{"mesh", fuzzMesh, nullptr},
+                                         FuzzTarget{"mesh_ase", fuzzMeshAse, nullptr},
+                                         FuzzTarget{"mesh_obj", fuzzMeshObj, nullptr},
                                          FuzzTarget{"toml_scene", fuzzTomlScene, nullptr},
                                          FuzzTarget{"expression", fuzzExpression, nullptr}),
                          [](const testing::TestParamInfo<FuzzTarget>& test) {

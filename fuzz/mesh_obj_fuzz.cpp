@@ -1,0 +1,6 @@
+// OBJ files through io::loadMesh (fuzz/mesh_fuzz.h).
+#include "fuzz/mesh_fuzz.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return opensim::fuzz::loadMeshInput("input.obj", data, size);
+}
