@@ -154,5 +154,17 @@ TEST(TomlText, TheFormatterCrashInputReadsToErrorsAtTheirPlaces) {
   EXPECT_NE(e.find("formatter_input.toml:3:1: forces: expected a table"), std::string::npos) << e;
 }
 
+// fuzz/corpus/toml_scene/tomlpp_value_int64_from_huge_float: toml++ 3.3's value<int64_t>() casts
+// 3.3e57 to int64_t before its range check (UB). The scene reader reads every number as a
+// double (reader.cpp), so the file reads to an error at its place, in the sanitizer pass too.
+TEST(TomlText, TheHugeFloatInputReadsToAnErrorAtItsPlace) {
+  std::ifstream in(OPENSIM_SOURCE_DIR "/fuzz/corpus/toml_scene/tomlpp_value_int64_from_huge_float",
+                   std::ios::binary);
+  const std::string text{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_NE(text.find("3333333333333333333333333333"), std::string::npos);
+  const std::string e = errorsOf("huge_float", text);
+  EXPECT_NE(e.find("huge_float.toml:2:5: g: unknown key"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace opensim::scene
