@@ -61,6 +61,7 @@ std::optional<TextProblem> findTomlTextProblem(std::string_view text) {
   // terminator before it knows the type, testing each character for whitespace, so a quote in
   // it does not start a string ("1\"\xC3\xA9\"" reaches the unreachable point).
   bool bare = false;
+  int scannedAnyway = 0;  // characters of a bare value toml++ takes without a terminator test
   In in = In::Code;
   bool escaped = false, skipping = false;  // after '\' in a string; after a line-ending '\'
   const auto problem = [&](const std::string& message) {
@@ -89,11 +90,18 @@ std::optional<TextProblem> findTomlTextProblem(std::string_view text) {
                          " outside a string or comment: TOML allows non-ASCII characters "
                          "only in strings and comments");
         if (bare) {
+          if (scannedAnyway > 0) {
+            --scannedAnyway;
+            break;
+          }
           if (!endsBareValue(c)) break;
           // toml++ scans on past one space before a digit (a date-time with a space for 'T',
           // "1979-05-27 07:32:00"): any bare value followed so stays one.
           bare = c == ' ' && i + 1 < text.size() && text[i + 1] >= '0' && text[i + 1] <= '9';
-          if (bare) break;
+          if (bare) {
+            scannedAnyway = 2;  // that digit, and whatever follows it ("0#": the '#' too)
+            break;
+          }
         }
         if (c == '#') {
           in = In::Comment;

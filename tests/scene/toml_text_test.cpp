@@ -86,6 +86,7 @@ TEST(TomlText, EveryPlaceTomlppTestsForWhitespaceRefusesTheCodePointsItCannotTes
       "t = [2\"X\"]\n",
       "t = { a = 0x1\"X\" }\n",
       "t = 1979-05-27 07\"X\"\n",  // toml++ scans a date on past one space before a digit
+      "t = 1979-05-27 0#X\n",      // ... taking the character after that digit untested
       "t = \"\"X\n",
       "t = ''X\n",
       "t = \"\"\"a\"\"\"X\n",
