@@ -119,6 +119,7 @@ class Checker {
   void close() {
     if (blocks_.size() == 1) failAt(path_, number_, "'}' without a block to close");
     closeLists(blocks_.back());
+    checkCornerLists(blocks_.back());
     blocks_.pop_back();
   }
 
@@ -130,6 +131,25 @@ class Checker {
                    std::to_string(list.count) + " entries (each index from 0 once)");
   }
 
+  // assimp reads every face's texture (colour) corners once a mesh or mapping channel has
+  // texture (colour) vertices: with any, each *MESH_FACE needs its entry (a missing or short
+  // face list segfaulted inside libassimp, found by fuzz_mesh_ase).
+  void checkCornerLists(const Block& block) {
+    for (const auto& [vertices, faces] :
+         {std::pair<std::string, std::string>{"*MESH_NUMTVERTEX", "*MESH_NUMTVFACES"},
+          {"*MESH_NUMCVERTEX", "*MESH_NUMCVFACES"}}) {
+      const auto v = block.lists.find(vertices);
+      if (v == block.lists.end() || v->second.declared == 0) continue;
+      const List* meshFaces = find("*MESH_NUMFACES", blocks_.size());
+      const long need = meshFaces ? meshFaces->declared : 0;
+      const auto f = block.lists.find(faces);
+      if (f == block.lists.end() || f->second.declared != need)
+        failAt(path_, v->second.line,
+               vertices + " " + std::to_string(v->second.declared) + " needs " + faces + " " +
+                   std::to_string(need) + " (one entry per *MESH_FACE), got " +
+                   (f == block.lists.end() ? "none" : std::to_string(f->second.declared)));
+    }
+  }
   // The nearest enclosing block's list declared by `count` (nullptr: none).
   List* find(const std::string& count, size_t below) {
     for (size_t k = below; k-- > 0;)

@@ -173,6 +173,9 @@ TEST_F(MeshIo, AseCountsIndicesAndBracesAreCheckedBeforeAssimp) {
     EXPECT_NE(at, std::string::npos) << from;
     return text.replace(at, from.size(), to);
   };
+  const std::string lastTface = "\t\t\t*MESH_TFACE    1\t0\t2\t3\n";
+  std::string shortTfaces = changed("*MESH_NUMTVFACES 2", "*MESH_NUMTVFACES 1");
+  shortTfaces.erase(shortTfaces.find(lastTface), lastTface.size());
   struct Case {
     std::string name, text, message;
   };
@@ -188,6 +191,9 @@ TEST_F(MeshIo, AseCountsIndicesAndBracesAreCheckedBeforeAssimp) {
       {"vertex_outside_its_list", changed("*MESH_VERTEX_LIST {", "*MESH_VERTEX 0 0 0 0\n{"),
        "*MESH_VERTEX outside *MESH_VERTEX_LIST"},
       {"missing_brace", quad.substr(0, quad.rfind('}')), "a '}' is missing"},
+      // Texture vertices with fewer texture faces than faces: a SEGV inside libassimp.
+      {"short_tface_list", shortTfaces,
+       "*MESH_NUMTVERTEX 4 needs *MESH_NUMTVFACES 2 (one entry per *MESH_FACE), got 1"},
   };
   for (const Case& c : cases) {
     const fs::path file = write(c.name + ".ase", c.text);
