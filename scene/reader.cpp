@@ -211,6 +211,12 @@ std::vector<int> Reader::integers(const std::string& key) {
       error(key, formatNumber(v) + " is not a whole number");
       return {};
     }
+    if (std::abs(v) > 2147483647.0) {  // int(v) would be undefined
+      error(key, formatNumber(v) +
+                     " is out of range; expected whole numbers in [-2147483647, "
+                     "2147483647]");
+      return {};
+    }
     out.push_back(int(v));
   }
   return out;

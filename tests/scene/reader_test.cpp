@@ -83,6 +83,14 @@ TEST(SceneReader, EverySyntaxErrorIsNamed) {
   EXPECT_EQ(e.find("syntaxes.toml:4:"), std::string::npos) << e;
 }
 
+// A list of whole numbers past int is an error, not an undefined conversion.
+TEST(SceneReader, AHugeIndexIsOutOfRange) {
+  const std::string e = errorsOf("huge_index",
+                                 "[sets.a]\nkind = \"list\"\npositions = [[0, 0, 0]]\n"
+                                 "blocked = [1e300]\n");
+  EXPECT_NE(e.find("blocked: 1e+300 is out of range"), std::string::npos) << e;
+}
+
 TEST(SceneReader, AnUnknownKindSuggestsTheNearest) {
   const std::string e = errorsOf("kind", kBall + "[forces.drag]\nkind = \"viscosty\"\nk = 1\n");
   EXPECT_NE(e.find("forces.drag.kind: 'viscosty' is not valid"), std::string::npos) << e;
