@@ -1,6 +1,7 @@
 #include "io/ase_structure.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -87,6 +88,7 @@ class Checker {
     std::vector<std::string> tokens;
     for (std::string w; words >> w;) tokens.push_back(w);
     if (!tokens.empty() && tokens[0][0] == '*') keyword(tokens);
+    if (!tokens.empty()) entryOnlyFirst(text, text.find(tokens[0]) + tokens[0].size());
     bool quoted = false;
     for (char c : text) {
       if (c == '"') quoted = !quoted;
@@ -148,6 +150,24 @@ class Checker {
                vertices + " " + std::to_string(v->second.declared) + " needs " + faces + " " +
                    std::to_string(need) + " (one entry per *MESH_FACE), got " +
                    (f == block.lists.end() ? "none" : std::to_string(f->second.declared)));
+    }
+  }
+  // assimp takes a '*' keyword wherever it is on a line: a list entry or a count after a
+  // line's first word ("AB: 1 *MESH_FACE 1 CA: 0") is read as another entry (a SEGV inside
+  // libassimp, found by fuzz_mesh_ase), so those must start their line.
+  void entryOnlyFirst(const std::string& text, size_t from) {
+    for (size_t star = text.find('*', from); star != std::string::npos;
+         star = text.find('*', star + 1)) {
+      size_t end = star + 1;
+      while (end < text.size() &&
+             (std::isupper(static_cast<unsigned char>(text[end])) ||
+              std::isdigit(static_cast<unsigned char>(text[end])) || text[end] == '_'))
+        ++end;
+      const std::string word = text.substr(star, end - star);
+      const bool entry = kEntries.count(word) != 0;
+      const bool count = std::any_of(kEntries.begin(), kEntries.end(),
+                                     [&](const auto& e) { return e.second.count == word; });
+      if (entry || count) failAt(path_, number_, word + " must be the first word of its line");
     }
   }
   // The nearest enclosing block's list declared by `count` (nullptr: none).
