@@ -74,7 +74,8 @@ bool parseIndex(const std::string& token, long& value) {
   char* end = nullptr;
   errno = 0;
   value = std::strtol(token.c_str(), &end, 10);
-  if (*end == ':') ++end;  // "*MESH_FACE 0:"
+  if (end == token.c_str()) return false;  // no digit (":" alone is not 0)
+  if (*end == ':') ++end;                  // "*MESH_FACE 0:"
   return *end == '\0' && errno == 0 && value >= 0 && token[0] != '-' && token[0] != '+';
 }
 

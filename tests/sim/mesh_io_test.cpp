@@ -191,6 +191,8 @@ TEST_F(MeshIo, AseCountsIndicesAndBracesAreCheckedBeforeAssimp) {
       {"vertex_outside_its_list", changed("*MESH_VERTEX_LIST {", "*MESH_VERTEX 0 0 0 0\n{"),
        "*MESH_VERTEX outside *MESH_VERTEX_LIST"},
       {"missing_brace", quad.substr(0, quad.rfind('}')), "a '}' is missing"},
+      {"corner_without_digits", changed("B:    1 C:    0", "B:    : C:    0"),
+       "':' is not an index below *MESH_NUMVERTEX 4"},
       {"entry_inside_a_line", changed("BC:    1 CA:    0", "BC:    1 *MESH_FACE 1 CA:    0"),
        "*MESH_FACE must be the first word of its line"},
       // Texture vertices with fewer texture faces than faces: a SEGV inside libassimp.
